@@ -1,0 +1,56 @@
+# dlmfd: a DLM/FD solver for particulate flows with heat transfer, on deal.II.
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+if(NOT DEAL_II_WITH_TRILINOS OR NOT DEAL_II_WITH_P4EST OR NOT DEAL_II_WITH_MPI)
+  message(FATAL_ERROR "dlmfd needs deal.II configured with MPI, p4est and Trilinos.")
+endif()
+
+project(dlmfd CXX)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Spatial dimension the executable is built for. The classes are templates on
+# dim; 2 is the paper's case, 3 is a compile-time switch away.
+set(DLMFD_DIMENSION 2 CACHE STRING "Spatial dimension of the dlmfd executable")
+
+file(GLOB_RECURSE DLMFD_LIBRARY_SOURCES ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+
+# One project library, built once per build type; tests and the executable
+# are thin clients of it.
+if(CMAKE_BUILD_TYPE STREQUAL "DebugRelease")
+  set(DLMFD_BUILD_TYPES DEBUG RELEASE)
+else()
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" DLMFD_BUILD_TYPES)
+endif()
+foreach(_build ${DLMFD_BUILD_TYPES})
+  string(TOLOWER ${_build} _b)
+  set(_lib dlmfd_lib_${_b})
+  add_library(${_lib} SHARED ${DLMFD_LIBRARY_SOURCES})
+  target_include_directories(${_lib} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_compile_definitions(${_lib} PUBLIC DLMFD_DIMENSION=${DLMFD_DIMENSION})
+  deal_ii_setup_target(${_lib} ${_build})
+endforeach()
+
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(DLMFD_LIB dlmfd_lib_debug)
+else()
+  set(DLMFD_LIB dlmfd_lib_release)
+endif()
+set(DLMFD_BUILD_TYPE_FOR_EXE RELEASE)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(DLMFD_BUILD_TYPE_FOR_EXE DEBUG)
+endif()
+
+add_executable(dlmfd ${CMAKE_SOURCE_DIR}/source/main.cc)
+target_link_libraries(dlmfd ${DLMFD_LIB})
+deal_ii_setup_target(dlmfd ${DLMFD_BUILD_TYPE_FOR_EXE})
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,209 @@
+// The run-time parameters of a dlmfd case: one struct per .prm subsection,
+// each with declare_parameters()/parse_parameters(), gathered in Parameters.
+//
+// Entries are dimensionless, scaled as in Section 2.3 of Yu, Shao & Wachs
+// (2006): lengths by L_c, velocities by U_c, temperature by T_m - T_0.
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace dlmfd
+{
+  using namespace dealii;
+
+  /// The sides of the rectangular box, in deal.II's colorize order (the
+  /// boundary id of a side equals its index here).
+  enum class Side : unsigned int
+  {
+    left   = 0,
+    right  = 1,
+    bottom = 2,
+    top    = 3
+  };
+  constexpr unsigned int n_sides = 4;
+  const char *side_name(unsigned int side);
+
+  struct GeometryParameters
+  {
+    double       length                 = 1.;
+    double       height                 = 1.;
+    unsigned int cells_per_unit_length  = 32;
+    bool         periodic_in_x          = false;
+
+    unsigned int n_cells_x() const;
+    unsigned int n_cells_y() const;
+    double       cell_size() const { return 1. / cells_per_unit_length; }
+
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+  };
+
+  /// Dimensionless numbers of Section 2.3: Re (38), Pe (45), Gr (37), Fr (39).
+  struct PhysicsParameters
+  {
+    double         reynolds = 1.;
+    double         peclet   = 1.;
+    double         grashof  = 0.;
+    double         froude   = 0.;
+    Tensor<1, 2>   gravity_direction; // unit vector g/|g|
+
+    /// Coefficient of the buoyancy term -(Gr/Re^2) T g/|g| in G of (49).
+    double buoyancy_coefficient() const { return grashof / (reynolds * reynolds); }
+
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+  };
+
+  struct SideCondition
+  {
+    enum class Velocity
+    {
+      no_slip,
+      moving_wall
+    };
+    enum class Temperature
+    {
+      dirichlet,
+      adiabatic
+    };
+    Velocity     velocity    = Velocity::no_slip;
+    Tensor<1, 2> wall_velocity;
+    Temperature  temperature = Temperature::adiabatic;
+    double       wall_temperature = 0.;
+  };
+
+  struct BoundaryParameters
+  {
+    std::array<SideCondition, n_sides> sides;
+
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+  };
+
+  /// Expressions in x, y, t (deal.II FunctionParser syntax; vector
+  /// components separated by ';').
+  struct FieldExpressions
+  {
+    std::string velocity    = "0; 0";
+    std::string pressure    = "0";
+    std::string temperature = "0";
+  };
+
+  struct InitialConditionParameters
+  {
+    FieldExpressions fields;
+    static void      declare_parameters(ParameterHandler &prm);
+    void             parse_parameters(ParameterHandler &prm);
+  };
+
+  /// Volume sources: a body force in the momentum equation (for verification
+  /// by manufactured solutions) and the fluid heat source Q_f of (40).
+  struct SourceParameters
+  {
+    std::string momentum_source = "0; 0";
+    std::string heat_source     = "0";
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+  };
+
+  /// An exact solution to measure errors against (optional).
+  struct ExactSolutionParameters
+  {
+    bool             enabled = false;
+    FieldExpressions fields;
+    static void      declare_parameters(ParameterHandler &prm);
+    void             parse_parameters(ParameterHandler &prm);
+  };
+
+  struct TimeParameters
+  {
+    double       time_step              = 1e-3;
+    double       end_time               = 1.;
+    double       steady_state_tolerance = 0.; // 0: run to the end time
+    unsigned int output_interval        = 10;
+
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+  };
+
+  struct FiniteElementParameters
+  {
+    enum class Quadrature
+    {
+      gauss,
+      trapezoidal
+    };
+    enum class MassMatrix
+    {
+      lumped,
+      consistent
+    };
+    Quadrature quadrature  = Quadrature::gauss;
+    MassMatrix mass_matrix = MassMatrix::consistent;
+
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+  };
+
+  struct LinearSolverParameters
+  {
+    double       velocity_tolerance    = 1e-10;
+    double       pressure_tolerance    = 1e-10;
+    double       temperature_tolerance = 1e-10;
+    unsigned int max_iterations        = 1000;
+
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+  };
+
+  struct OutputParameters
+  {
+    std::string directory = "output";
+    bool        write_vtu = true;
+    bool        verbose   = true; // progress lines on rank 0
+
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+  };
+
+  /// All parameters of one case.
+  struct Parameters
+  {
+    enum class Discretisation
+    {
+      finite_element
+    };
+    Discretisation discretisation = Discretisation::finite_element;
+
+    GeometryParameters         geometry;
+    PhysicsParameters          physics;
+    BoundaryParameters         boundary;
+    InitialConditionParameters initial;
+    SourceParameters           sources;
+    ExactSolutionParameters    exact;
+    TimeParameters             time;
+    FiniteElementParameters    fe;
+    LinearSolverParameters     solvers;
+    OutputParameters           output;
+
+    static void declare_parameters(ParameterHandler &prm);
+    void        parse_parameters(ParameterHandler &prm);
+
+    /// Consistency checks across entries; throws InputError naming the
+    /// entry (and its line in @p file, where the file sets it).
+    void check(const std::string &file) const;
+  };
+
+  /// Reads @p file into @p prm, applies the overrides "subsection/entry=value"
+  /// in order, and returns the parsed and checked Parameters. Every problem
+  /// is reported as an InputError with a one-line message.
+  Parameters read_parameters(ParameterHandler               &prm,
+                             const std::string              &file,
+                             const std::vector<std::string> &overrides);
+} // namespace dlmfd

@@ -1,0 +1,128 @@
+// The fluid sub-problem (49)-(50) in FE form, by the projection (54)-(57):
+//
+//   (M/dt + A/(2Re)) u# = (M/dt - A/(2Re)) u^n + M M_L^-1 B^T p^n
+//                         + 1/2 (3G^n - G^{n-1}) + f,
+//   B M_L^-1 B^T phi   = -B u# / dt,
+//   u* = u# + dt M_L^-1 B^T phi,      p^{n+1} = p^n + phi,                   (57)
+//
+// with Q1 velocity, P0 pressure, G = -u.grad u - (Gr/Re^2) T g/|g| (49).
+// Here B is the divergence, B_{Kj} = int_K div(phi_j), so that -B^T is the
+// discrete gradient; M_L is the lumped mass. In a closed box B M_L^-1 B^T has
+// the constant and the checkerboard pressure as null vectors; both are
+// projected out of its right-hand side and solution.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+#include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/fe/scalar_field.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_dgq.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+namespace dlmfd
+{
+  template <int dim>
+  class FlowSolver
+  {
+  public:
+    FlowSolver(const FluidMesh<dim> &mesh, const Parameters &parameters);
+
+    /// Distributes DoFs, builds constraints and the time-independent
+    /// matrices (mass, viscous, divergence, pressure Poisson) once.
+    void setup();
+
+    /// Interpolates the initial velocity; p^0 = 0 unless given.
+    void set_initial_conditions(const Function<dim> &velocity, const Function<dim> &pressure);
+
+    /// One fluid sub-problem from t^n to t^{n+1} = time: viscous step (54),
+    /// projection (55)-(56), pressure update (57). The temperature levels n
+    /// and n-1 enter the buoyancy term of G. The result is held as the new
+    /// solution until advance() makes it the current level.
+    void solve_step(const FieldLevels<dim> &temperature, double time);
+
+    /// Makes the last computed solution the current time level.
+    void advance();
+
+    const DoFHandler<dim> &velocity_dof_handler() const { return dof_u; }
+    const DoFHandler<dim> &pressure_dof_handler() const { return dof_p; }
+    /// Velocity at the current level n and the previous level n-1 (ghosted).
+    FieldLevels<dim> velocity_levels() const { return {&dof_u, &u_current, &u_previous}; }
+    const TrilinosWrappers::MPI::Vector &velocity() const { return u_current; }
+    const TrilinosWrappers::MPI::Vector &pressure() const { return p_current; }
+    /// The solution of the last solve_step() (not yet advanced).
+    const TrilinosWrappers::MPI::Vector &new_velocity() const { return u_new; }
+
+    /// 1/2 int |u|^2 of the current level.
+    double kinetic_energy() const;
+    /// max over cells of |int_K div u| / |K| for the current level.
+    double max_divergence() const;
+
+    unsigned int last_velocity_iterations() const { return velocity_iterations; }
+    unsigned int last_pressure_iterations() const { return pressure_iterations; }
+
+    // The assembled operators, for the operator-identity tests.
+    const TrilinosWrappers::SparseMatrix &mass_matrix() const { return mass; }
+    const TrilinosWrappers::SparseMatrix &stiffness_matrix() const { return stiffness; }
+    const TrilinosWrappers::SparseMatrix &divergence_matrix() const { return divergence; }
+    const TrilinosWrappers::SparseMatrix &pressure_poisson_matrix() const { return pressure_poisson; }
+    const TrilinosWrappers::MPI::Vector  &lumped_mass() const { return lumped_mass_vector; }
+    const AffineConstraints<double>      &velocity_constraints() const { return constraints_u; }
+    /// Orthonormal pressure null vectors that are filtered (constant, checkerboard).
+    const std::vector<TrilinosWrappers::MPI::Vector> &pressure_null_space() const { return null_space; }
+
+  private:
+    void make_constraints();
+    void assemble_operators();
+    void find_pressure_null_space();
+    void remove_null_space(TrilinosWrappers::MPI::Vector &v) const;
+    void assemble_viscous_rhs(const FieldLevels<dim> &temperature, double time);
+
+    const FluidMesh<dim> &mesh;
+    const Parameters     &parameters;
+
+    FESystem<dim>   fe_u;
+    FE_DGQ<dim>     fe_p;
+    DoFHandler<dim> dof_u;
+    DoFHandler<dim> dof_p;
+    IndexSet        owned_u, relevant_u, owned_p, relevant_p;
+
+    AffineConstraints<double> constraints_u; // periodicity + wall velocities
+
+    TrilinosWrappers::SparseMatrix mass;             // M (consistent or lumped, prm choice)
+    TrilinosWrappers::SparseMatrix stiffness;        // A: int grad u : grad v
+    TrilinosWrappers::SparseMatrix viscous_matrix;   // M/dt + A/(2Re), constrained
+    TrilinosWrappers::SparseMatrix gradient;         // B^T, rows condensed with constraints_u
+    TrilinosWrappers::SparseMatrix divergence;       // B, unconstrained
+    TrilinosWrappers::SparseMatrix pressure_poisson; // B M_L^-1 B^T
+    TrilinosWrappers::MPI::Vector  lumped_mass_vector, inverse_lumped_mass;
+
+    TrilinosWrappers::PreconditionAMG viscous_preconditioner;
+    TrilinosWrappers::PreconditionAMG pressure_preconditioner;
+    TrilinosWrappers::SparseMatrix    pressure_preconditioner_matrix; // S + eps I, kept for ML
+
+    std::vector<TrilinosWrappers::MPI::Vector> null_space;
+
+    TrilinosWrappers::MPI::Vector u_current, u_previous; // ghosted
+    TrilinosWrappers::MPI::Vector u_new;                 // ghosted
+    TrilinosWrappers::MPI::Vector p_current, p_new;      // owned (P0: no ghosts needed)
+    TrilinosWrappers::MPI::Vector p_ghosted;
+    TrilinosWrappers::MPI::Vector phi;                   // last pressure increment (warm start)
+    TrilinosWrappers::MPI::Vector viscous_rhs;
+
+    std::unique_ptr<FunctionParser<dim>> momentum_source;
+
+    // Local matrices of the (uniform) mesh's square cell
+    FullMatrix<double> local_mass, local_stiffness, local_viscous, local_gradient;
+
+    unsigned int velocity_iterations = 0;
+    unsigned int pressure_iterations = 0;
+  };
+} // namespace dlmfd

@@ -1,0 +1,62 @@
+// The uniform fluid mesh: a p4est-distributed rectangle [0, L] x [0, H] of
+// square cells of size h, with boundary ids 0..3 = left, right, bottom, top
+// (dlmfd::Side) and, optionally, periodic left/right sides.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+
+#include <deal.II/base/quadrature.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <memory>
+
+namespace dlmfd
+{
+  template <int dim>
+  class FluidMesh
+  {
+  public:
+    FluidMesh(const GeometryParameters &geometry, MPI_Comm comm);
+
+    const parallel::distributed::Triangulation<dim> &triangulation() const { return tria; }
+    MPI_Comm                                         communicator() const { return comm; }
+
+    /// Cell size h (cells are squares).
+    double cell_size() const { return h; }
+    bool   periodic_in_x() const { return periodic; }
+    /// Length of side s of the box.
+    double side_length(unsigned int side) const;
+
+    /// The periodic face pairs, for DoFTools::make_periodicity_constraints.
+    const std::vector<GridTools::PeriodicFacePair<typename Triangulation<dim>::cell_iterator>> &
+    periodic_faces() const
+    {
+      return face_pairs;
+    }
+
+  private:
+    MPI_Comm                                                                          comm;
+    parallel::distributed::Triangulation<dim>                                         tria;
+    double                                                                            h;
+    bool                                                                              periodic;
+    Point<dim>                                                                        extent;
+    std::vector<GridTools::PeriodicFacePair<typename Triangulation<dim>::cell_iterator>> face_pairs;
+  };
+
+  /// The cell quadrature of a FiniteElementParameters::Quadrature choice: the
+  /// 2x2 Gauss rule, or the trapezoidal (vertex) rule that turns Q1
+  /// operators into the finite-difference stencils of DESIGN.md section 2.
+  template <int dim>
+  Quadrature<dim> cell_quadrature(FiniteElementParameters::Quadrature choice);
+
+  /// Copies a 2-vector of the parameter file into a Tensor<1, dim>.
+  template <int dim>
+  Tensor<1, dim> to_dim(const Tensor<1, 2> &v)
+  {
+    Tensor<1, dim> r;
+    for (unsigned int d = 0; d < std::min(dim, 2); ++d)
+      r[d] = v[d];
+    return r;
+  }
+} // namespace dlmfd

@@ -1,0 +1,88 @@
+// The fluid temperature step (60) in FE form, without particles:
+//
+//   (M/dt + A/(2Pe)) T^{n+1} = (M/dt - A/(2Pe)) T^n
+//                              - 1/2 (3 C(u^n) T^n - C(u^{n-1}) T^{n-1}) + Q_f,
+//
+// Crank-Nicolson diffusion, Adams-Bashforth convection, C(u)_{ij} =
+// int (u . grad phi_j) phi_i. Walls are Dirichlet or adiabatic; the heat
+// flux through a wall is recovered from the residual of this discrete
+// equation at the wall nodes (the conservative "consistent flux"), so that
+// the wall Nusselt numbers balance to round-off at a steady state.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+#include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/fe/scalar_field.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <array>
+#include <memory>
+
+namespace dlmfd
+{
+  template <int dim>
+  class TemperatureSolver
+  {
+  public:
+    TemperatureSolver(const FluidMesh<dim> &mesh, const Parameters &parameters);
+
+    void setup();
+    void set_initial_conditions(const Function<dim> &temperature);
+
+    /// (60) from t^n to t^{n+1} = time with the velocity levels n and n-1.
+    void solve_step(const FieldLevels<dim> &velocity, double time);
+    void advance();
+
+    const DoFHandler<dim> &dof_handler() const { return dof_T; }
+    FieldLevels<dim>       levels() const { return {&dof_T, &T_current, &T_previous}; }
+    const TrilinosWrappers::MPI::Vector &temperature() const { return T_current; }
+    const TrilinosWrappers::MPI::Vector &new_temperature() const { return T_new; }
+    unsigned int last_iterations() const { return iterations; }
+
+    /// Mean heat flux into the fluid through each side (in units of
+    /// k_f (T_m - T_0)/L_c: the wall Nusselt number, positive on a heating
+    /// wall) over the last step, from the residual of (60) at the wall nodes.
+    /// A node on two Dirichlet walls counts half to each; adiabatic walls and
+    /// periodic sides give zero up to round-off.
+    std::array<double, n_sides> wall_nusselt_numbers() const;
+
+    const TrilinosWrappers::SparseMatrix &mass_matrix() const { return mass; }
+    const TrilinosWrappers::SparseMatrix &stiffness_matrix() const { return stiffness; }
+    const AffineConstraints<double>      &constraints() const { return constraints_T; }
+
+  private:
+    void make_constraints();
+    void assemble_operators();
+
+    const FluidMesh<dim> &mesh;
+    const Parameters     &parameters;
+
+    FE_Q<dim>       fe;
+    DoFHandler<dim> dof_T;
+    IndexSet        owned, relevant;
+
+    AffineConstraints<double>      constraints_T;
+    TrilinosWrappers::SparseMatrix mass, stiffness, system_matrix;
+    TrilinosWrappers::PreconditionAMG preconditioner;
+    FullMatrix<double>             local_mass, local_stiffness, local_system;
+
+    TrilinosWrappers::MPI::Vector T_current, T_previous, T_new; // ghosted
+    TrilinosWrappers::MPI::Vector rhs;                          // constrained, for the solve
+    TrilinosWrappers::MPI::Vector rhs_unconstrained;            // for the wall fluxes
+
+    /// For every side, the locally owned DoFs on it with the weight they
+    /// count with in that side's heat flux.
+    std::array<std::vector<std::pair<types::global_dof_index, double>>, n_sides> wall_dofs;
+
+    std::unique_ptr<FunctionParser<dim>> heat_source;
+    unsigned int                         iterations = 0;
+  };
+} // namespace dlmfd

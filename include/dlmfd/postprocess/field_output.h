@@ -1,0 +1,29 @@
+// VTU/PVTU files of the fluid fields (velocity, pressure, temperature,
+// vorticity, MPI rank) per output step, and a PVD series for ParaView that
+// is rewritten after every step so that it is valid whenever the run stops.
+#pragma once
+
+#include <dlmfd/fe/flow_solver.h>
+#include <dlmfd/fe/temperature_solver.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dlmfd
+{
+  template <int dim>
+  class FieldOutput
+  {
+  public:
+    FieldOutput(const std::string &directory, const std::string &basename, MPI_Comm comm);
+
+    void write(unsigned int step, double time, const FlowSolver<dim> &flow,
+               const TemperatureSolver<dim> &temperature);
+
+  private:
+    std::string                               directory, basename;
+    MPI_Comm                                  comm;
+    std::vector<std::pair<double, std::string>> series;
+  };
+} // namespace dlmfd

@@ -1,0 +1,65 @@
+// The time loop of Section 3: per step the temperature sub-problem (60),
+// then the fluid sub-problem (49)-(50) by projection, then output. It owns
+// the solvers and wires them; nothing below it knows the time loop.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+#include <dlmfd/fe/flow_solver.h>
+#include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/fe/temperature_solver.h>
+#include <dlmfd/postprocess/csv_table.h>
+#include <dlmfd/postprocess/field_output.h>
+
+#include <deal.II/base/timer.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace dlmfd
+{
+  /// What a finished run reports: the last statistics row by column name.
+  struct RunSummary
+  {
+    unsigned int                  steps  = 0;
+    double                        time   = 0.;
+    bool                          steady = false;
+    std::map<std::string, double> last;
+  };
+
+  template <int dim>
+  class Simulation
+  {
+  public:
+    Simulation(const Parameters &parameters, MPI_Comm comm);
+
+    /// Runs to the end time or the steady state; throws RunError on
+    /// failure (after the output written so far has been closed validly).
+    RunSummary run();
+
+    const FlowSolver<dim>        &flow() const { return flow_solver; }
+    const TemperatureSolver<dim> &temperature() const { return temperature_solver; }
+    const FluidMesh<dim>         &mesh() const { return fluid_mesh; }
+
+    /// Builds the mesh, DoFs and operators and sets the initial state,
+    /// without stepping (run() calls it; tests may call it alone).
+    void setup();
+
+  private:
+    std::vector<double> statistics_row(unsigned int step, double time, double steady_residual) const;
+    void                print_progress(unsigned int step, double time) const;
+
+    Parameters        parameters;
+    MPI_Comm          comm;
+    ConditionalOStream pcout;
+
+    FluidMesh<dim>         fluid_mesh;
+    FlowSolver<dim>        flow_solver;
+    TemperatureSolver<dim> temperature_solver;
+
+    std::unique_ptr<CsvTable>         statistics;
+    std::unique_ptr<FieldOutput<dim>> field_output;
+    Timer                             wall_timer;
+    bool                              is_set_up = false;
+  };
+} // namespace dlmfd

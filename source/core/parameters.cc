@@ -1,0 +1,439 @@
+#include <dlmfd/core/input_error.h>
+#include <dlmfd/core/parameters.h>
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/patterns.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace dlmfd
+{
+  namespace
+  {
+    const double max_double = std::numeric_limits<double>::max();
+
+    Tensor<1, 2> parse_vector(const std::string &text, const std::string &entry)
+    {
+      const auto parts = Utilities::split_string_list(text, ',');
+      if (parts.size() != 2)
+        throw InputError("entry <" + entry + "> needs two comma-separated components, got <" +
+                         text + ">");
+      Tensor<1, 2> v;
+      for (unsigned int d = 0; d < 2; ++d)
+        v[d] = Utilities::string_to_double(parts[d]);
+      return v;
+    }
+
+    const std::string vector_pattern_doc = " (two comma-separated numbers: x, y)";
+    Patterns::List    vector_pattern() { return Patterns::List(Patterns::Double(), 2, 2, ","); }
+  } // namespace
+
+  const char *side_name(const unsigned int side)
+  {
+    static const char *names[n_sides] = {"left", "right", "bottom", "top"};
+    return names[side];
+  }
+
+  // ---------------------------------------------------------------- geometry
+  unsigned int GeometryParameters::n_cells_x() const
+  {
+    return static_cast<unsigned int>(std::lround(length * cells_per_unit_length));
+  }
+  unsigned int GeometryParameters::n_cells_y() const
+  {
+    return static_cast<unsigned int>(std::lround(height * cells_per_unit_length));
+  }
+
+  void GeometryParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("geometry");
+    prm.declare_entry("length", "1", Patterns::Double(0., max_double),
+                      "Length of the box in x (box is [0, length] x [0, height]).");
+    prm.declare_entry("height", "1", Patterns::Double(0., max_double),
+                      "Height of the box in y.");
+    prm.declare_entry("cells per unit length", "32", Patterns::Integer(1, 1 << 16),
+                      "Uniform mesh: cells per unit length, h = 1/this. Length and height "
+                      "times this must be whole numbers.");
+    prm.declare_entry("periodic in x", "false", Patterns::Bool(),
+                      "Periodic left/right sides (shear cells, plate systems). The "
+                      "left/right boundary conditions are then not used.");
+    prm.leave_subsection();
+  }
+
+  void GeometryParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("geometry");
+    length                = prm.get_double("length");
+    height                = prm.get_double("height");
+    cells_per_unit_length = prm.get_integer("cells per unit length");
+    periodic_in_x         = prm.get_bool("periodic in x");
+    prm.leave_subsection();
+  }
+
+  // ----------------------------------------------------------------- physics
+  void PhysicsParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("physics");
+    prm.declare_entry("Reynolds number", "1", Patterns::Double(0., max_double),
+                      "Re = rho_f U_c L_c / eta, (38).");
+    prm.declare_entry("Peclet number", "1", Patterns::Double(0., max_double),
+                      "Pe = rho_f c_pf U_c L_c / k_f = Re Pr, (45).");
+    prm.declare_entry("Grashof number", "0", Patterns::Double(-max_double, max_double),
+                      "Gr = rho_f^2 beta_f L_c^3 g (T_m - T_0) / eta^2, (37). The buoyancy "
+                      "force in (31) is -(Gr/Re^2) T g/|g|.");
+    prm.declare_entry("Froude number", "0", Patterns::Double(0., max_double),
+                      "Fr = g L_c / U_c^2, (39); enters the particle equation (33).");
+    prm.declare_entry("gravity direction", "0, -1", vector_pattern(),
+                      "Direction of gravity g/|g|" + vector_pattern_doc + "; normalised.");
+    prm.leave_subsection();
+  }
+
+  void PhysicsParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("physics");
+    reynolds          = prm.get_double("Reynolds number");
+    peclet            = prm.get_double("Peclet number");
+    grashof           = prm.get_double("Grashof number");
+    froude            = prm.get_double("Froude number");
+    gravity_direction = parse_vector(prm.get("gravity direction"), "physics/gravity direction");
+    prm.leave_subsection();
+  }
+
+  // ------------------------------------------------------------- boundaries
+  void BoundaryParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("boundary conditions");
+    for (unsigned int s = 0; s < n_sides; ++s)
+      {
+        prm.enter_subsection(side_name(s));
+        prm.declare_entry("velocity", "no-slip", Patterns::Selection("no-slip|moving wall"),
+                          "Velocity condition: no-slip (u = 0) or moving wall (u = wall velocity).");
+        prm.declare_entry("wall velocity", "0, 0", vector_pattern(),
+                          "Wall velocity for 'moving wall'" + vector_pattern_doc + ".");
+        prm.declare_entry("temperature", "adiabatic", Patterns::Selection("dirichlet|adiabatic"),
+                          "Temperature condition: dirichlet (T = wall temperature) or adiabatic.");
+        prm.declare_entry("wall temperature", "0", Patterns::Double(-max_double, max_double),
+                          "Dimensionless wall temperature for 'dirichlet'.");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void BoundaryParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("boundary conditions");
+    for (unsigned int s = 0; s < n_sides; ++s)
+      {
+        prm.enter_subsection(side_name(s));
+        SideCondition &c = sides[s];
+        c.velocity = prm.get("velocity") == "no-slip" ? SideCondition::Velocity::no_slip :
+                                                        SideCondition::Velocity::moving_wall;
+        c.wall_velocity =
+          parse_vector(prm.get("wall velocity"),
+                       std::string("boundary conditions/") + side_name(s) + "/wall velocity");
+        if (c.velocity == SideCondition::Velocity::no_slip)
+          c.wall_velocity = Tensor<1, 2>();
+        c.temperature      = prm.get("temperature") == "dirichlet" ?
+                               SideCondition::Temperature::dirichlet :
+                               SideCondition::Temperature::adiabatic;
+        c.wall_temperature = prm.get_double("wall temperature");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  // ------------------------------------------------------ field expressions
+  namespace
+  {
+    void declare_fields(ParameterHandler &prm, const std::string &what)
+    {
+      prm.declare_entry("velocity", "0; 0", Patterns::Anything(),
+                        what + " velocity: two expressions in x, y, t separated by ';'.");
+      prm.declare_entry("pressure", "0", Patterns::Anything(),
+                        what + " pressure: expression in x, y, t.");
+      prm.declare_entry("temperature", "0", Patterns::Anything(),
+                        what + " temperature: expression in x, y, t.");
+    }
+    void parse_fields(ParameterHandler &prm, FieldExpressions &f)
+    {
+      f.velocity    = prm.get("velocity");
+      f.pressure    = prm.get("pressure");
+      f.temperature = prm.get("temperature");
+    }
+  } // namespace
+
+  void InitialConditionParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("initial conditions");
+    declare_fields(prm, "Initial");
+    prm.leave_subsection();
+  }
+  void InitialConditionParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("initial conditions");
+    parse_fields(prm, fields);
+    prm.leave_subsection();
+  }
+
+  void SourceParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("sources");
+    prm.declare_entry("momentum source", "0; 0", Patterns::Anything(),
+                      "Body force added to the right of (31): two expressions in x, y, t "
+                      "separated by ';' (for verification with manufactured solutions).");
+    prm.declare_entry("heat source", "0", Patterns::Anything(),
+                      "Fluid heat source Q_f of (40): expression in x, y, t.");
+    prm.leave_subsection();
+  }
+  void SourceParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("sources");
+    momentum_source = prm.get("momentum source");
+    heat_source     = prm.get("heat source");
+    prm.leave_subsection();
+  }
+
+  void ExactSolutionParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("exact solution");
+    prm.declare_entry("enabled", "false", Patterns::Bool(),
+                      "Measure L2 errors against the expressions below at every output step.");
+    declare_fields(prm, "Exact");
+    prm.leave_subsection();
+  }
+  void ExactSolutionParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("exact solution");
+    enabled = prm.get_bool("enabled");
+    parse_fields(prm, fields);
+    prm.leave_subsection();
+  }
+
+  // -------------------------------------------------------------------- time
+  void TimeParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("time");
+    prm.declare_entry("time step", "1e-3", Patterns::Double(0., max_double), "Delta t.");
+    prm.declare_entry("end time", "1", Patterns::Double(0., max_double),
+                      "The run stops at this time at the latest.");
+    prm.declare_entry("steady state tolerance", "0", Patterns::Double(0., max_double),
+                      "Stop when max(|u^{n+1}-u^n|_2/|u^{n+1}|_2, |T^{n+1}-T^n|_2/|T^{n+1}|_2)/dt "
+                      "falls below this; 0 switches the test off.");
+    prm.declare_entry("output interval", "10", Patterns::Integer(1),
+                      "Write statistics (and VTU) every this many steps.");
+    prm.leave_subsection();
+  }
+  void TimeParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("time");
+    time_step              = prm.get_double("time step");
+    end_time               = prm.get_double("end time");
+    steady_state_tolerance = prm.get_double("steady state tolerance");
+    output_interval        = prm.get_integer("output interval");
+    prm.leave_subsection();
+  }
+
+  // ---------------------------------------------------------- finite element
+  void FiniteElementParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("finite element");
+    prm.declare_entry("quadrature", "gauss", Patterns::Selection("gauss|trapezoidal"),
+                      "Cell quadrature: 2x2 gauss, or trapezoidal (vertex rule; with a lumped "
+                      "mass matrix the operators equal the finite-difference stencils).");
+    prm.declare_entry("mass matrix", "consistent", Patterns::Selection("lumped|consistent"),
+                      "Mass matrix of the viscous and temperature steps. The projection "
+                      "always uses the lumped one, B M_L^-1 B^T.");
+    prm.leave_subsection();
+  }
+  void FiniteElementParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("finite element");
+    quadrature  = prm.get("quadrature") == "gauss" ? Quadrature::gauss : Quadrature::trapezoidal;
+    mass_matrix = prm.get("mass matrix") == "lumped" ? MassMatrix::lumped : MassMatrix::consistent;
+    prm.leave_subsection();
+  }
+
+  // ---------------------------------------------------------------- solvers
+  void LinearSolverParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("linear solvers");
+    prm.declare_entry("velocity tolerance", "1e-10", Patterns::Double(1e-300, 1.),
+                      "CG stops when the residual is this times the right-hand side norm.");
+    prm.declare_entry("pressure tolerance", "1e-10", Patterns::Double(1e-300, 1.),
+                      "CG (ML AMG) for B M_L^-1 B^T: relative residual.");
+    prm.declare_entry("temperature tolerance", "1e-10", Patterns::Double(1e-300, 1.),
+                      "CG for the temperature step: relative residual.");
+    prm.declare_entry("max iterations", "1000", Patterns::Integer(1),
+                      "A solve that needs more stops the run with an error.");
+    prm.leave_subsection();
+  }
+  void LinearSolverParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("linear solvers");
+    velocity_tolerance    = prm.get_double("velocity tolerance");
+    pressure_tolerance    = prm.get_double("pressure tolerance");
+    temperature_tolerance = prm.get_double("temperature tolerance");
+    max_iterations        = prm.get_integer("max iterations");
+    prm.leave_subsection();
+  }
+
+  // ------------------------------------------------------------------ output
+  void OutputParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("output");
+    prm.declare_entry("output directory", "output", Patterns::Anything(),
+                      "Directory for VTU/PVD and CSV files (created if missing).");
+    prm.declare_entry("write vtu", "true", Patterns::Bool(),
+                      "Write VTU/PVTU files and a PVD series at every output step.");
+    prm.declare_entry("verbose", "true", Patterns::Bool(),
+                      "Print one progress line per output step on rank 0.");
+    prm.leave_subsection();
+  }
+  void OutputParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("output");
+    directory = prm.get("output directory");
+    write_vtu = prm.get_bool("write vtu");
+    verbose   = prm.get_bool("verbose");
+    prm.leave_subsection();
+  }
+
+  // ------------------------------------------------------------ all of them
+  void Parameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.declare_entry("discretisation", "finite element", Patterns::Selection("finite element"),
+                      "The discretisation of the model: finite element (deal.II, Section 3 in "
+                      "weak form).");
+    GeometryParameters::declare_parameters(prm);
+    PhysicsParameters::declare_parameters(prm);
+    BoundaryParameters::declare_parameters(prm);
+    InitialConditionParameters::declare_parameters(prm);
+    SourceParameters::declare_parameters(prm);
+    ExactSolutionParameters::declare_parameters(prm);
+    TimeParameters::declare_parameters(prm);
+    FiniteElementParameters::declare_parameters(prm);
+    LinearSolverParameters::declare_parameters(prm);
+    OutputParameters::declare_parameters(prm);
+  }
+
+  void Parameters::parse_parameters(ParameterHandler &prm)
+  {
+    discretisation = Discretisation::finite_element;
+    geometry.parse_parameters(prm);
+    physics.parse_parameters(prm);
+    boundary.parse_parameters(prm);
+    initial.parse_parameters(prm);
+    sources.parse_parameters(prm);
+    exact.parse_parameters(prm);
+    time.parse_parameters(prm);
+    fe.parse_parameters(prm);
+    solvers.parse_parameters(prm);
+    output.parse_parameters(prm);
+  }
+
+  void Parameters::check(const std::string &file) const
+  {
+    auto fail = [&](const std::vector<std::string> &sub, const std::string &entry,
+                    const std::string &what) {
+      std::string path;
+      for (const auto &s : sub)
+        path += s + "/";
+      const unsigned int line = file.empty() ? 0 : find_entry_line(file, sub, entry);
+      std::string where = file.empty() ? std::string() : file + (line > 0 ? ":" + std::to_string(line) : std::string());
+      throw InputError((where.empty() ? "" : where + ": ") + "entry <" + path + entry + ">: " + what);
+    };
+
+    auto whole = [](const double x) { return std::abs(x - std::round(x)) < 1e-9 * std::max(1., std::abs(x)); };
+    if (!whole(geometry.length * geometry.cells_per_unit_length))
+      fail({"geometry"}, "length", "length times cells per unit length must be a whole number (uniform square cells)");
+    if (!whole(geometry.height * geometry.cells_per_unit_length))
+      fail({"geometry"}, "height", "height times cells per unit length must be a whole number (uniform square cells)");
+    if (geometry.n_cells_x() < 2 || geometry.n_cells_y() < 2)
+      fail({"geometry"}, "cells per unit length", "the mesh needs at least 2 cells in each direction");
+    if (physics.reynolds <= 0.)
+      fail({"physics"}, "Reynolds number", "must be positive");
+    if (physics.peclet <= 0.)
+      fail({"physics"}, "Peclet number", "must be positive");
+    if (physics.gravity_direction.norm() == 0.)
+      fail({"physics"}, "gravity direction", "must not be the zero vector");
+    if (time.time_step <= 0.)
+      fail({"time"}, "time step", "must be positive");
+    if (time.end_time < time.time_step)
+      fail({"time"}, "end time", "must be at least one time step");
+  }
+
+  Parameters read_parameters(ParameterHandler               &prm,
+                             const std::string              &file,
+                             const std::vector<std::string> &overrides)
+  {
+    Parameters::declare_parameters(prm);
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw InputError(file + ": cannot open the parameter file");
+    }
+    try
+      {
+        prm.parse_input(file, "", /*skip_undefined=*/false, /*assert_mandatory_entries_are_found=*/false);
+      }
+    catch (const ExceptionBase &e)
+      {
+        std::ostringstream s;
+        e.print_info(s);
+        throw InputError(one_line(s.str()));
+      }
+
+    for (const std::string &o : overrides)
+      {
+        const auto eq = o.find('=');
+        if (eq == std::string::npos)
+          throw InputError("--set <" + o + ">: expected \"subsection/entry=value\"");
+        const std::string path  = Utilities::trim(o.substr(0, eq));
+        const std::string value = Utilities::trim(o.substr(eq + 1));
+        auto              parts = Utilities::split_string_list(path, '/');
+        const std::string entry = parts.back();
+        parts.pop_back();
+        unsigned int entered = 0;
+        try
+          {
+            for (const auto &s : parts)
+              {
+                prm.enter_subsection(s);
+                ++entered;
+              }
+            prm.set(entry, value);
+          }
+        catch (const ExceptionBase &e)
+          {
+            std::ostringstream s;
+            e.print_info(s);
+            for (; entered > 0; --entered)
+              prm.leave_subsection();
+            throw InputError("--set <" + o + ">: " + one_line(s.str()));
+          }
+        for (; entered > 0; --entered)
+          prm.leave_subsection();
+      }
+
+    Parameters p;
+    try
+      {
+        p.parse_parameters(prm);
+      }
+    catch (const ExceptionBase &e)
+      {
+        std::ostringstream s;
+        e.print_info(s);
+        throw InputError(file + ": " + one_line(s.str()));
+      }
+    catch (const InputError &e)
+      {
+        throw InputError(file + ": " + e.what());
+      }
+    p.check(file);
+    return p;
+  }
+} // namespace dlmfd

@@ -1,0 +1,449 @@
+#include <dlmfd/core/expression.h>
+#include <dlmfd/core/input_error.h>
+#include <dlmfd/fe/flow_solver.h>
+#include <dlmfd/fe/linear_solve.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/precondition.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/numerics/vector_tools.h>
+
+namespace dlmfd
+{
+
+  template <int dim>
+  FlowSolver<dim>::FlowSolver(const FluidMesh<dim> &mesh, const Parameters &parameters)
+    : mesh(mesh)
+    , parameters(parameters)
+    , fe_u(FE_Q<dim>(1), dim)
+    , fe_p(0)
+    , dof_u(mesh.triangulation())
+    , dof_p(mesh.triangulation())
+  {}
+
+  template <int dim>
+  void FlowSolver<dim>::setup()
+  {
+    dof_u.distribute_dofs(fe_u);
+    dof_p.distribute_dofs(fe_p);
+    owned_u = dof_u.locally_owned_dofs();
+    owned_p = dof_p.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dof_u, relevant_u);
+    DoFTools::extract_locally_relevant_dofs(dof_p, relevant_p);
+
+    momentum_source = make_function<dim>(parameters.sources.momentum_source, dim, "sources/momentum source");
+
+    make_constraints();
+    assemble_operators();
+    find_pressure_null_space();
+
+    const MPI_Comm comm = mesh.communicator();
+    u_current.reinit(owned_u, relevant_u, comm);
+    u_previous.reinit(owned_u, relevant_u, comm);
+    u_new.reinit(owned_u, relevant_u, comm);
+    viscous_rhs.reinit(owned_u, comm);
+    p_current.reinit(owned_p, comm);
+    p_new.reinit(owned_p, comm);
+    phi.reinit(owned_p, comm);
+  }
+
+  template <int dim>
+  void FlowSolver<dim>::make_constraints()
+  {
+    constraints_u.clear();
+    constraints_u.reinit(relevant_u);
+    if (mesh.periodic_in_x())
+      DoFTools::make_periodicity_constraints(dof_u, static_cast<types::boundary_id>(Side::left),
+                                             static_cast<types::boundary_id>(Side::right), 0,
+                                             constraints_u);
+    // Walls at rest first, then moving walls: a corner shared by a wall at
+    // rest and a moving one stays at rest (interpolate_boundary_values does
+    // not overwrite an existing constraint).
+    for (const bool moving : {false, true})
+      for (unsigned int s = 0; s < n_sides; ++s)
+        {
+          if (mesh.periodic_in_x() && s < 2)
+            continue;
+          const SideCondition &c = parameters.boundary.sides[s];
+          if ((c.velocity == SideCondition::Velocity::moving_wall) != moving)
+            continue;
+          const Tensor<1, dim> w = to_dim<dim>(c.wall_velocity);
+          std::vector<double>  values(w.begin_raw(), w.end_raw());
+          VectorTools::interpolate_boundary_values(dof_u, static_cast<types::boundary_id>(s),
+                                                   Functions::ConstantFunction<dim>(values),
+                                                   constraints_u);
+        }
+    constraints_u.close();
+  }
+
+  template <int dim>
+  void FlowSolver<dim>::assemble_operators()
+  {
+    const MPI_Comm comm = mesh.communicator();
+    const double   dt   = parameters.time.time_step;
+    const double   nu   = 1. / parameters.physics.reynolds;
+
+    TrilinosWrappers::SparsityPattern sp_uu(owned_u, owned_u, relevant_u, comm);
+    DoFTools::make_sparsity_pattern(dof_u, sp_uu, constraints_u, false,
+                                    Utilities::MPI::this_mpi_process(comm));
+    sp_uu.compress();
+    mass.reinit(sp_uu);
+    stiffness.reinit(sp_uu);
+    viscous_matrix.reinit(sp_uu);
+
+    AffineConstraints<double> no_constraints_p;
+    no_constraints_p.close();
+    TrilinosWrappers::SparsityPattern sp_up(owned_u, owned_p, relevant_u, comm);
+    TrilinosWrappers::SparsityPattern sp_pu(owned_p, owned_u, relevant_p, comm);
+    std::vector<types::global_dof_index> dofs_u(fe_u.n_dofs_per_cell()), dofs_p(1);
+    for (const auto &cell : dof_u.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dofs_u);
+          typename DoFHandler<dim>::active_cell_iterator cell_p(&mesh.triangulation(), cell->level(),
+                                                                cell->index(), &dof_p);
+          cell_p->get_dof_indices(dofs_p);
+          constraints_u.add_entries_local_to_global(dofs_u, no_constraints_p, dofs_p, sp_up, false);
+          sp_pu.add_entries(dofs_p[0], dofs_u.begin(), dofs_u.end());
+        }
+    sp_up.compress();
+    sp_pu.compress();
+    gradient.reinit(sp_up);
+    divergence.reinit(sp_pu);
+
+    lumped_mass_vector.reinit(owned_u, comm);
+
+    // All cells are translates of one square: one set of local matrices.
+    const Quadrature<dim> quadrature = cell_quadrature<dim>(parameters.fe.quadrature);
+    const Quadrature<dim> mass_quadrature =
+      parameters.fe.mass_matrix == FiniteElementParameters::MassMatrix::lumped ?
+        Quadrature<dim>(QTrapezoid<dim>()) :
+        Quadrature<dim>(QGauss<dim>(2));
+    FEValues<dim> fe_values(fe_u, quadrature, update_values | update_gradients | update_JxW_values);
+    FEValues<dim> fe_values_mass(fe_u, mass_quadrature, update_values | update_JxW_values);
+    const FEValuesExtractors::Vector velocities(0);
+    const unsigned int               n = fe_u.n_dofs_per_cell();
+    FullMatrix<double>               M(n, n), A(n, n), K(n, n), G(n, 1), D(1, n);
+    Vector<double>                   lumped(n);
+    bool                             computed = false;
+
+    for (const auto &cell : dof_u.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          if (!computed)
+            {
+              fe_values.reinit(cell);
+              fe_values_mass.reinit(cell);
+              M = 0;
+              A = 0;
+              G = 0;
+              lumped = 0;
+              for (unsigned int q = 0; q < mass_quadrature.size(); ++q)
+                for (unsigned int i = 0; i < n; ++i)
+                  for (unsigned int j = 0; j < n; ++j)
+                    M(i, j) += fe_values_mass[velocities].value(i, q) *
+                               fe_values_mass[velocities].value(j, q) * fe_values_mass.JxW(q);
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    for (unsigned int j = 0; j < n; ++j)
+                      A(i, j) += scalar_product(fe_values[velocities].gradient(i, q),
+                                                fe_values[velocities].gradient(j, q)) *
+                                 fe_values.JxW(q);
+                    G(i, 0) += fe_values[velocities].divergence(i, q) * fe_values.JxW(q);
+                  }
+              // M_L: row sums of the (exact) mass, the trapezoidal rule for Q1
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  lumped(i) += M(i, j);
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  K(i, j) = M(i, j) / dt + 0.5 * nu * A(i, j);
+              D.copy_transposed(G);
+              local_mass      = M;
+              local_stiffness = A;
+              local_viscous   = K;
+              local_gradient  = G;
+              computed        = true;
+            }
+          cell->get_dof_indices(dofs_u);
+          typename DoFHandler<dim>::active_cell_iterator cell_p(&mesh.triangulation(), cell->level(),
+                                                                cell->index(), &dof_p);
+          cell_p->get_dof_indices(dofs_p);
+          constraints_u.distribute_local_to_global(M, dofs_u, mass);
+          constraints_u.distribute_local_to_global(A, dofs_u, stiffness);
+          constraints_u.distribute_local_to_global(K, dofs_u, viscous_matrix);
+          constraints_u.distribute_local_to_global(G, dofs_u, no_constraints_p, dofs_p, gradient);
+          divergence.add(dofs_p, dofs_u, D);
+          constraints_u.distribute_local_to_global(lumped, dofs_u, lumped_mass_vector);
+        }
+    mass.compress(VectorOperation::add);
+    stiffness.compress(VectorOperation::add);
+    viscous_matrix.compress(VectorOperation::add);
+    gradient.compress(VectorOperation::add);
+    divergence.compress(VectorOperation::add);
+    lumped_mass_vector.compress(VectorOperation::add);
+
+    // M_L^-1, zero on constrained rows: those velocities are not corrected
+    inverse_lumped_mass.reinit(owned_u, comm);
+    for (const auto i : owned_u)
+      inverse_lumped_mass[i] = constraints_u.is_constrained(i) ? 0. : 1. / lumped_mass_vector[i];
+    inverse_lumped_mass.compress(VectorOperation::insert);
+
+    gradient.Tmmult(pressure_poisson, gradient, inverse_lumped_mass);
+
+    {
+      TrilinosWrappers::PreconditionAMG::AdditionalData data;
+      std::vector<std::vector<bool>>                   constant_modes;
+      DoFTools::extract_constant_modes(dof_u, ComponentMask(), constant_modes);
+      data.constant_modes        = constant_modes;
+      data.elliptic              = true;
+      data.higher_order_elements = false;
+      data.smoother_sweeps       = 2;
+      data.aggregation_threshold = 0.02;
+      viscous_preconditioner.initialize(viscous_matrix, data);
+    }
+    {
+      TrilinosWrappers::PreconditionAMG::AdditionalData data;
+      data.elliptic              = true;
+      data.higher_order_elements = false;
+      data.smoother_sweeps       = 2;
+      data.aggregation_threshold = 0.02;
+      // S = B M_L^-1 B^T is singular in a closed box, and ML's coarse solve
+      // fails on a singular matrix. The AMG is therefore built on S + eps I,
+      // eps a 1e-4 fraction of the smallest nonzero eigenvalue (~ pi^2 h^2
+      // for a unit box), while CG iterates on S itself with a consistent rhs.
+      pressure_preconditioner_matrix.copy_from(pressure_poisson);
+      const double eps = 1e-4 * std::pow(mesh.cell_size(), 2);
+      for (const auto i : owned_p)
+        pressure_preconditioner_matrix.add(i, i, eps);
+      pressure_preconditioner_matrix.compress(VectorOperation::add);
+      pressure_preconditioner.initialize(pressure_preconditioner_matrix, data);
+    }
+  }
+
+  template <int dim>
+  void FlowSolver<dim>::find_pressure_null_space()
+  {
+    const MPI_Comm                comm = mesh.communicator();
+    const double                  h    = mesh.cell_size();
+    TrilinosWrappers::MPI::Vector constant(owned_p, comm), checkerboard(owned_p, comm);
+    std::vector<types::global_dof_index> dof(1);
+    for (const auto &cell : dof_p.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dof);
+          const Point<dim> c      = cell->center();
+          long             parity = 0;
+          for (unsigned int d = 0; d < dim; ++d)
+            parity += static_cast<long>(std::floor(c[d] / h));
+          constant[dof[0]]     = 1.;
+          checkerboard[dof[0]] = parity % 2 == 0 ? 1. : -1.;
+        }
+    constant.compress(VectorOperation::insert);
+    checkerboard.compress(VectorOperation::insert);
+
+    // A candidate is a null vector if the discrete gradient B^T maps it to
+    // zero (closed box: both; an open or odd periodic box: fewer).
+    null_space.clear();
+    TrilinosWrappers::MPI::Vector image(owned_u, comm);
+    for (TrilinosWrappers::MPI::Vector *z : {&constant, &checkerboard})
+      {
+        gradient.vmult(image, *z);
+        if (image.linfty_norm() > 1e-10 * h)
+          continue;
+        for (const auto &y : null_space)
+          z->add(-(*z * y), y);
+        const double norm = z->l2_norm();
+        if (norm < 1e-8)
+          continue;
+        *z /= norm;
+        null_space.push_back(*z);
+      }
+  }
+
+  template <int dim>
+  void FlowSolver<dim>::remove_null_space(TrilinosWrappers::MPI::Vector &v) const
+  {
+    for (const auto &z : null_space)
+      v.add(-(v * z), z);
+  }
+
+  template <int dim>
+  void FlowSolver<dim>::set_initial_conditions(const Function<dim> &velocity,
+                                               const Function<dim> &pressure)
+  {
+    const MPI_Comm                comm = mesh.communicator();
+    TrilinosWrappers::MPI::Vector u(owned_u, comm);
+    VectorTools::interpolate(dof_u, velocity, u);
+    constraints_u.distribute(u);
+    u_current  = u;
+    u_previous = u;
+    u_new      = u;
+    VectorTools::interpolate(dof_p, pressure, p_current);
+    remove_null_space(p_current);
+    p_new = p_current;
+    phi   = 0.;
+  }
+
+  template <int dim>
+  void FlowSolver<dim>::assemble_viscous_rhs(const FieldLevels<dim> &temperature, const double time)
+  {
+    const double dt     = parameters.time.time_step;
+    const double nu     = 1. / parameters.physics.reynolds;
+    const double c_buoy = parameters.physics.buoyancy_coefficient();
+    const Tensor<1, dim> g_hat =
+      to_dim<dim>(parameters.physics.gravity_direction) / parameters.physics.gravity_direction.norm();
+
+    viscous_rhs = 0.;
+    momentum_source->set_time(time - 0.5 * dt);
+
+    const Quadrature<dim> quadrature = cell_quadrature<dim>(parameters.fe.quadrature);
+    FEValues<dim>         fe_values(fe_u, quadrature,
+                            update_values | update_gradients | update_quadrature_points |
+                              update_JxW_values);
+    FEValues<dim>         fe_values_T(temperature.dof_handler->get_fe(), quadrature, update_values);
+    const FEValuesExtractors::Vector velocities(0);
+    const unsigned int               n   = fe_u.n_dofs_per_cell();
+    const unsigned int               n_q = quadrature.size();
+
+    std::vector<Tensor<1, dim>> u_n(n_q), u_nm1(n_q);
+    std::vector<Tensor<2, dim>> grad_u_n(n_q), grad_u_nm1(n_q);
+    std::vector<double>         T_n(n_q), T_nm1(n_q);
+    std::vector<Vector<double>> f(n_q, Vector<double>(dim));
+    Vector<double>              local_u(n), cell_rhs(n);
+    std::vector<types::global_dof_index> dofs_u(n);
+
+    for (const auto &cell : dof_u.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          typename DoFHandler<dim>::active_cell_iterator cell_T(&mesh.triangulation(), cell->level(),
+                                                                cell->index(), temperature.dof_handler);
+          fe_values_T.reinit(cell_T);
+          fe_values[velocities].get_function_values(u_current, u_n);
+          fe_values[velocities].get_function_values(u_previous, u_nm1);
+          fe_values[velocities].get_function_gradients(u_current, grad_u_n);
+          fe_values[velocities].get_function_gradients(u_previous, grad_u_nm1);
+          fe_values_T.get_function_values(*temperature.current, T_n);
+          fe_values_T.get_function_values(*temperature.previous, T_nm1);
+          momentum_source->vector_value_list(fe_values.get_quadrature_points(), f);
+
+          // (M/dt - A/(2Re)) u^n
+          cell->get_dof_values(u_current, local_u);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              double s = 0;
+              for (unsigned int j = 0; j < n; ++j)
+                s += (local_mass(i, j) / dt - 0.5 * nu * local_stiffness(i, j)) * local_u(j);
+              cell_rhs(i) = s;
+            }
+          // + 1/2 (3 G^n - G^{n-1}) + f, G = -u.grad u - (Gr/Re^2) T g/|g|  (49)
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const Tensor<1, dim> G_n   = -(grad_u_n[q] * u_n[q]) - c_buoy * T_n[q] * g_hat;
+              const Tensor<1, dim> G_nm1 = -(grad_u_nm1[q] * u_nm1[q]) - c_buoy * T_nm1[q] * g_hat;
+              Tensor<1, dim>       rhs   = 1.5 * G_n - 0.5 * G_nm1;
+              for (unsigned int d = 0; d < dim; ++d)
+                rhs[d] += f[q][d];
+              for (unsigned int i = 0; i < n; ++i)
+                cell_rhs(i) += rhs * fe_values[velocities].value(i, q) * fe_values.JxW(q);
+            }
+          cell->get_dof_indices(dofs_u);
+          // the local viscous matrix carries the wall velocities into the rhs
+          constraints_u.distribute_local_to_global(cell_rhs, dofs_u, viscous_rhs, local_viscous);
+        }
+    viscous_rhs.compress(VectorOperation::add);
+
+    // + M M_L^-1 B^T p^n: the pressure acceleration -grad p^n as the nodal
+    // field M_L^-1 B^T p^n, tested with the same mass M as du/dt. With a
+    // lumped M this is B^T p^n. With a consistent M, the plain B^T p^n would
+    // make the incremental projection amplify pressure errors by
+    // I - S_L^-1 S_M, whose eigenvalues reach 1 - 9 for Q1: unstable.
+    TrilinosWrappers::MPI::Vector pressure_acceleration(owned_u, mesh.communicator());
+    gradient.vmult(pressure_acceleration, p_current);
+    pressure_acceleration.scale(inverse_lumped_mass);
+    mass.vmult_add(viscous_rhs, pressure_acceleration);
+  }
+
+  template <int dim>
+  void FlowSolver<dim>::solve_step(const FieldLevels<dim> &temperature, const double time)
+  {
+    const MPI_Comm comm = mesh.communicator();
+    const double   dt   = parameters.time.time_step;
+    const auto    &sp   = parameters.solvers;
+
+    // (54): the viscous step for u#
+    assemble_viscous_rhs(temperature, time);
+    TrilinosWrappers::MPI::Vector u_sharp(owned_u, comm);
+    u_sharp             = u_current;
+    velocity_iterations = solve_cg(viscous_matrix, u_sharp, viscous_rhs, viscous_preconditioner,
+                                   sp.velocity_tolerance, sp.max_iterations, "viscous step", time);
+    constraints_u.distribute(u_sharp);
+
+    // (55): B M_L^-1 B^T phi = -B u# / dt, null vectors filtered
+    TrilinosWrappers::MPI::Vector rhs_p(owned_p, comm);
+    divergence.vmult(rhs_p, u_sharp);
+    rhs_p *= -1. / dt;
+    remove_null_space(rhs_p);
+    pressure_iterations = solve_cg(pressure_poisson, phi, rhs_p, pressure_preconditioner,
+                                   sp.pressure_tolerance, sp.max_iterations, "pressure projection", time);
+    remove_null_space(phi);
+
+    // (56): u* = u# + dt M_L^-1 B^T phi
+    TrilinosWrappers::MPI::Vector correction(owned_u, comm);
+    gradient.vmult(correction, phi);
+    correction.scale(inverse_lumped_mass);
+    u_sharp.add(dt, correction);
+    constraints_u.distribute(u_sharp);
+    u_new = u_sharp;
+
+    // (57)
+    p_new = p_current;
+    p_new += phi;
+  }
+
+  template <int dim>
+  void FlowSolver<dim>::advance()
+  {
+    u_previous = u_current;
+    u_current  = u_new;
+    p_current  = p_new;
+  }
+
+  template <int dim>
+  double FlowSolver<dim>::kinetic_energy() const
+  {
+    const QGauss<dim>                quadrature(2);
+    FEValues<dim>                    fe_values(fe_u, quadrature, update_values | update_JxW_values);
+    const FEValuesExtractors::Vector velocities(0);
+    std::vector<Tensor<1, dim>>      u(quadrature.size());
+    double                           e = 0;
+    for (const auto &cell : dof_u.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          fe_values[velocities].get_function_values(u_current, u);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            e += 0.5 * u[q].norm_square() * fe_values.JxW(q);
+        }
+    return Utilities::MPI::sum(e, mesh.communicator());
+  }
+
+  template <int dim>
+  double FlowSolver<dim>::max_divergence() const
+  {
+    const MPI_Comm                comm = mesh.communicator();
+    TrilinosWrappers::MPI::Vector u(owned_u, comm), div(owned_p, comm);
+    u = u_current;
+    divergence.vmult(div, u);
+    const double h = mesh.cell_size();
+    return div.linfty_norm() / std::pow(h, dim);
+  }
+
+  template class FlowSolver<2>;
+} // namespace dlmfd

@@ -1,0 +1,111 @@
+// dlmfd: run a case from a deal.II parameter file.
+//
+//   dlmfd [--set "subsection/entry=value"]... case.prm
+//   dlmfd --help | --print-parameters
+//
+// Every error the input or the run can cause ends with one line on stderr
+// and exit code 1.
+#include <dlmfd/core/input_error.h>
+#include <dlmfd/core/parameters.h>
+#include <dlmfd/simulation/simulation.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  const char *usage =
+    "usage: dlmfd [--set \"subsection/entry=value\"]... case.prm\n"
+    "       dlmfd --help | --print-parameters\n"
+    "\n"
+    "Runs the case described by the deal.II parameter file case.prm. --set overrides\n"
+    "one entry after the file is read (repeatable; e.g. --set \"physics/Grashof number=1e4\").\n"
+    "The entries, their documentation and defaults:\n";
+
+  void print_parameters(std::ostream &out)
+  {
+    dealii::ParameterHandler prm;
+    dlmfd::Parameters::declare_parameters(prm);
+    prm.print_parameters(out, dealii::ParameterHandler::PRM);
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm                          comm = MPI_COMM_WORLD;
+  const bool                               root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+
+  try
+    {
+      std::vector<std::string> overrides;
+      std::string              file;
+      for (int i = 1; i < argc; ++i)
+        {
+          const std::string a = argv[i];
+          if (a == "--help" || a == "-h")
+            {
+              if (root)
+                {
+                  std::cout << usage << '\n';
+                  print_parameters(std::cout);
+                }
+              return 0;
+            }
+          if (a == "--print-parameters")
+            {
+              if (root)
+                print_parameters(std::cout);
+              return 0;
+            }
+          if (a == "--set")
+            {
+              if (i + 1 >= argc)
+                throw dlmfd::InputError("--set needs an argument \"subsection/entry=value\"");
+              overrides.push_back(argv[++i]);
+            }
+          else if (a.rfind("--", 0) == 0)
+            throw dlmfd::InputError("unknown option <" + a + "> (see dlmfd --help)");
+          else if (!file.empty())
+            throw dlmfd::InputError("more than one parameter file given: <" + file + "> and <" + a + ">");
+          else
+            file = a;
+        }
+      if (file.empty())
+        throw dlmfd::InputError("no parameter file given (see dlmfd --help)");
+
+      dealii::ParameterHandler prm;
+      const dlmfd::Parameters  parameters = dlmfd::read_parameters(prm, file, overrides);
+
+      dlmfd::Simulation<DLMFD_DIMENSION> simulation(parameters, comm);
+      simulation.run();
+    }
+  catch (const dlmfd::InputError &e)
+    {
+      if (root)
+        std::cerr << "dlmfd: error: " << e.what() << std::endl;
+      return 1;
+    }
+  catch (const dlmfd::RunError &e)
+    {
+      if (root)
+        std::cerr << "dlmfd: error: " << e.what() << std::endl;
+      return 1;
+    }
+  catch (const dealii::ExceptionBase &e)
+    {
+      if (root)
+        std::cerr << "dlmfd: internal error: " << dlmfd::one_line(e.what()) << std::endl;
+      return 1;
+    }
+  catch (const std::exception &e)
+    {
+      if (root)
+        std::cerr << "dlmfd: error: " << dlmfd::one_line(e.what()) << std::endl;
+      return 1;
+    }
+  return 0;
+}

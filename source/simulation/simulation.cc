@@ -1,0 +1,206 @@
+#include <dlmfd/core/expression.h>
+#include <dlmfd/core/input_error.h>
+#include <dlmfd/simulation/simulation.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+namespace dlmfd
+{
+  namespace
+  {
+    /// |a - b|_2 / |a|_2 for ghosted vectors (0 if a = 0).
+    double relative_change(const TrilinosWrappers::MPI::Vector &a, const TrilinosWrappers::MPI::Vector &b)
+    {
+      TrilinosWrappers::MPI::Vector d(a.locally_owned_elements(), a.get_mpi_communicator());
+      TrilinosWrappers::MPI::Vector a_owned(a.locally_owned_elements(), a.get_mpi_communicator());
+      a_owned = a;
+      d       = b;
+      d -= a_owned;
+      const double norm = a_owned.l2_norm();
+      const double diff = d.l2_norm();
+      if (!std::isfinite(norm) || !std::isfinite(diff))
+        return std::numeric_limits<double>::quiet_NaN();
+      return norm > 0 ? diff / norm : diff;
+    }
+  } // namespace
+
+  template <int dim>
+  Simulation<dim>::Simulation(const Parameters &parameters, MPI_Comm comm)
+    : parameters(parameters)
+    , comm(comm)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0 && parameters.output.verbose)
+    , fluid_mesh(parameters.geometry, comm)
+    , flow_solver(fluid_mesh, this->parameters)
+    , temperature_solver(fluid_mesh, this->parameters)
+  {}
+
+  template <int dim>
+  void Simulation<dim>::setup()
+  {
+    if (is_set_up)
+      return;
+    flow_solver.setup();
+    temperature_solver.setup();
+
+    const auto &ic = parameters.initial.fields;
+    auto u0 = make_function<dim>(ic.velocity, dim, "initial conditions/velocity");
+    auto p0 = make_function<dim>(ic.pressure, 1, "initial conditions/pressure");
+    auto T0 = make_function<dim>(ic.temperature, 1, "initial conditions/temperature");
+    u0->set_time(0.);
+    p0->set_time(0.);
+    T0->set_time(0.);
+    flow_solver.set_initial_conditions(*u0, *p0);
+    temperature_solver.set_initial_conditions(*T0);
+    is_set_up = true;
+  }
+
+  template <int dim>
+  std::vector<double> Simulation<dim>::statistics_row(const unsigned int step, const double time,
+                                                      const double steady_residual) const
+  {
+    const auto nusselt = temperature_solver.wall_nusselt_numbers();
+    std::vector<double> row = {time,
+                               static_cast<double>(step),
+                               flow_solver.kinetic_energy(),
+                               flow_solver.max_divergence(),
+                               static_cast<double>(flow_solver.last_velocity_iterations()),
+                               static_cast<double>(flow_solver.last_pressure_iterations()),
+                               static_cast<double>(temperature_solver.last_iterations()),
+                               nusselt[0],
+                               nusselt[1],
+                               nusselt[2],
+                               nusselt[3],
+                               steady_residual};
+    if (parameters.exact.enabled)
+      {
+        const auto &ex = parameters.exact.fields;
+        auto        u  = make_function<dim>(ex.velocity, dim, "exact solution/velocity");
+        auto        T  = make_function<dim>(ex.temperature, 1, "exact solution/temperature");
+        u->set_time(time);
+        T->set_time(time);
+        const QGauss<dim> quadrature(3);
+        Vector<float>     cellwise(fluid_mesh.triangulation().n_active_cells());
+        VectorTools::integrate_difference(flow_solver.velocity_dof_handler(), flow_solver.velocity(), *u,
+                                          cellwise, quadrature, VectorTools::L2_norm);
+        row.push_back(VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise,
+                                                        VectorTools::L2_norm));
+        VectorTools::integrate_difference(temperature_solver.dof_handler(), temperature_solver.temperature(),
+                                          *T, cellwise, quadrature, VectorTools::L2_norm);
+        row.push_back(VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise,
+                                                        VectorTools::L2_norm));
+      }
+    row.push_back(wall_timer.wall_time());
+    return row;
+  }
+
+  template <int dim>
+  void Simulation<dim>::print_progress(const unsigned int step, const double time) const
+  {
+    const double wall = wall_timer.wall_time();
+    const double eta  = time > 0 ? wall * (parameters.time.end_time - time) / time : 0.;
+    std::ostringstream s;
+    s << "step " << std::setw(7) << step << "  t = " << std::setw(10) << std::setprecision(6) << time
+      << "  dt = " << parameters.time.time_step << "  it (u, p, T) = "
+      << flow_solver.last_velocity_iterations() << ", " << flow_solver.last_pressure_iterations()
+      << ", " << temperature_solver.last_iterations() << "  wall " << std::fixed
+      << std::setprecision(1) << wall << " s  end in <= " << eta << " s";
+    pcout << s.str() << std::endl;
+  }
+
+  template <int dim>
+  RunSummary Simulation<dim>::run()
+  {
+    wall_timer.restart();
+    const auto &out = parameters.output;
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::error_code error;
+        std::filesystem::create_directories(out.directory, error);
+        if (error)
+          throw RunError("output directory <" + out.directory + ">: " + error.message());
+      }
+    MPI_Barrier(comm);
+
+    setup();
+    pcout << "dlmfd: " << fluid_mesh.triangulation().n_global_active_cells() << " cells (h = "
+          << fluid_mesh.cell_size() << "), " << flow_solver.velocity_dof_handler().n_dofs()
+          << " velocity + " << flow_solver.pressure_dof_handler().n_dofs() << " pressure + "
+          << temperature_solver.dof_handler().n_dofs() << " temperature DoFs on "
+          << Utilities::MPI::n_mpi_processes(comm) << " rank(s); "
+          << flow_solver.pressure_null_space().size() << " pressure null vector(s) filtered"
+          << std::endl;
+
+    std::vector<std::string> columns = {"time",           "step",           "kinetic_energy",
+                                        "max_div_u",      "it_velocity",    "it_pressure",
+                                        "it_temperature", "Nu_left",        "Nu_right",
+                                        "Nu_bottom",      "Nu_top",         "steady_residual"};
+    if (parameters.exact.enabled)
+      {
+        columns.push_back("L2_error_velocity");
+        columns.push_back("L2_error_temperature");
+      }
+    columns.push_back("wall_time");
+    statistics = std::make_unique<CsvTable>(out.directory + "/statistics.csv", columns, comm);
+    if (out.write_vtu)
+      {
+        field_output = std::make_unique<FieldOutput<dim>>(out.directory, "fluid", comm);
+        field_output->write(0, 0., flow_solver, temperature_solver);
+      }
+
+    const double dt      = parameters.time.time_step;
+    const auto   n_steps = static_cast<unsigned int>(std::ceil(parameters.time.end_time / dt - 1e-9));
+    RunSummary   summary;
+    for (unsigned int step = 1; step <= n_steps; ++step)
+      {
+        const double time = step * dt;
+        temperature_solver.solve_step(flow_solver.velocity_levels(), time);
+        flow_solver.solve_step(temperature_solver.levels(), time);
+
+        const double change_u = relative_change(flow_solver.new_velocity(), flow_solver.velocity());
+        const double change_T =
+          relative_change(temperature_solver.new_temperature(), temperature_solver.temperature());
+        const double steady_residual = std::max(change_u, change_T) / dt;
+        if (!std::isfinite(steady_residual))
+          throw RunError("the solution is not finite (NaN or Inf) at step " + std::to_string(step) +
+                         ", t = " + std::to_string(time) + "; the run is unstable (reduce the time step?)");
+
+        flow_solver.advance();
+        temperature_solver.advance();
+
+        const bool steady =
+          parameters.time.steady_state_tolerance > 0 && steady_residual < parameters.time.steady_state_tolerance;
+        const bool last = steady || step == n_steps;
+        if (step % parameters.time.output_interval == 0 || last)
+          {
+            const auto row = statistics_row(step, time, steady_residual);
+            statistics->add_row(row);
+            for (unsigned int c = 0; c < columns.size(); ++c)
+              summary.last[columns[c]] = row[c];
+            if (field_output)
+              field_output->write(step, time, flow_solver, temperature_solver);
+            print_progress(step, time);
+          }
+        summary.steps  = step;
+        summary.time   = time;
+        summary.steady = steady;
+        if (steady)
+          {
+            pcout << "dlmfd: steady state at t = " << time << " (residual " << steady_residual
+                  << " < " << parameters.time.steady_state_tolerance << ")" << std::endl;
+            break;
+          }
+      }
+    if (parameters.time.steady_state_tolerance > 0 && !summary.steady)
+      pcout << "dlmfd: warning: end time reached before the steady state (tolerance "
+            << parameters.time.steady_state_tolerance << ")" << std::endl;
+    return summary;
+  }
+
+  template class Simulation<2>;
+} // namespace dlmfd
