@@ -46,6 +46,11 @@ namespace dlmfd
     u_previous.reinit(owned_u, relevant_u, comm);
     u_new.reinit(owned_u, relevant_u, comm);
     viscous_rhs.reinit(owned_u, comm);
+    u_sharp.reinit(owned_u, comm);
+    correction.reinit(owned_u, comm);
+    pressure_acceleration.reinit(owned_u, comm);
+    u_owned.reinit(owned_u, comm);
+    rhs_p.reinit(owned_p, comm);
     p_current.reinit(owned_p, comm);
     p_new.reinit(owned_p, comm);
     phi.reinit(owned_p, comm);
@@ -197,15 +202,10 @@ namespace dlmfd
     gradient.Tmmult(pressure_poisson, gradient, inverse_lumped_mass);
 
     {
-      TrilinosWrappers::PreconditionAMG::AdditionalData data;
-      std::vector<std::vector<bool>>                   constant_modes;
+      std::vector<std::vector<bool>> constant_modes;
       DoFTools::extract_constant_modes(dof_u, ComponentMask(), constant_modes);
-      data.constant_modes        = constant_modes;
-      data.elliptic              = true;
-      data.higher_order_elements = false;
-      data.smoother_sweeps       = 2;
-      data.aggregation_threshold = 0.02;
-      viscous_preconditioner.initialize(viscous_matrix, data);
+      viscous_preconditioner.initialize(viscous_matrix, dt * nu / std::pow(mesh.cell_size(), 2),
+                                        constant_modes);
     }
     {
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
@@ -364,7 +364,6 @@ namespace dlmfd
     // lumped M this is B^T p^n. With a consistent M, the plain B^T p^n would
     // make the incremental projection amplify pressure errors by
     // I - S_L^-1 S_M, whose eigenvalues reach 1 - 9 for Q1: unstable.
-    TrilinosWrappers::MPI::Vector pressure_acceleration(owned_u, mesh.communicator());
     gradient.vmult(pressure_acceleration, p_current);
     pressure_acceleration.scale(inverse_lumped_mass);
     mass.vmult_add(viscous_rhs, pressure_acceleration);
@@ -373,29 +372,28 @@ namespace dlmfd
   template <int dim>
   void FlowSolver<dim>::solve_step(const FieldLevels<dim> &temperature, const double time)
   {
-    const MPI_Comm comm = mesh.communicator();
     const double   dt   = parameters.time.time_step;
     const auto    &sp   = parameters.solvers;
 
     // (54): the viscous step for u#
     assemble_viscous_rhs(temperature, time);
-    TrilinosWrappers::MPI::Vector u_sharp(owned_u, comm);
     u_sharp             = u_current;
     velocity_iterations = solve_cg(viscous_matrix, u_sharp, viscous_rhs, viscous_preconditioner,
                                    sp.velocity_tolerance, sp.max_iterations, "viscous step", time);
     constraints_u.distribute(u_sharp);
 
     // (55): B M_L^-1 B^T phi = -B u# / dt, null vectors filtered
-    TrilinosWrappers::MPI::Vector rhs_p(owned_p, comm);
     divergence.vmult(rhs_p, u_sharp);
     rhs_p *= -1. / dt;
     remove_null_space(rhs_p);
-    pressure_iterations = solve_cg(pressure_poisson, phi, rhs_p, pressure_preconditioner,
-                                   sp.pressure_tolerance, sp.max_iterations, "pressure projection", time);
+    // scale of B u# / dt before cancellation: entries of B are ~ h^(dim-1)
+    const double rhs_scale = u_sharp.l2_norm() * std::pow(mesh.cell_size(), dim - 1) / dt;
+    pressure_iterations    = solve_cg(pressure_poisson, phi, rhs_p, pressure_preconditioner,
+                                   sp.pressure_tolerance, sp.max_iterations, "pressure projection", time,
+                                   rhs_scale);
     remove_null_space(phi);
 
     // (56): u* = u# + dt M_L^-1 B^T phi
-    TrilinosWrappers::MPI::Vector correction(owned_u, comm);
     gradient.vmult(correction, phi);
     correction.scale(inverse_lumped_mass);
     u_sharp.add(dt, correction);
@@ -437,10 +435,9 @@ namespace dlmfd
   template <int dim>
   double FlowSolver<dim>::max_divergence() const
   {
-    const MPI_Comm                comm = mesh.communicator();
-    TrilinosWrappers::MPI::Vector u(owned_u, comm), div(owned_p, comm);
-    u = u_current;
-    divergence.vmult(div, u);
+    TrilinosWrappers::MPI::Vector div(owned_p, mesh.communicator());
+    u_owned = u_current;
+    divergence.vmult(div, u_owned);
     const double h = mesh.cell_size();
     return div.linfty_norm() / std::pow(h, dim);
   }

@@ -36,6 +36,7 @@ namespace dlmfd
     T_new.reinit(owned, relevant, comm);
     rhs.reinit(owned, comm);
     rhs_unconstrained.reinit(owned, comm);
+    T_owned.reinit(owned, comm);
 
     // Wall DoFs and their weights for the flux of each side.
     std::vector<IndexSet> on_side(n_sides);
@@ -152,12 +153,7 @@ namespace dlmfd
     stiffness.compress(VectorOperation::add);
     system_matrix.compress(VectorOperation::add);
 
-    TrilinosWrappers::PreconditionAMG::AdditionalData data;
-    data.elliptic              = true;
-    data.higher_order_elements = false;
-    data.smoother_sweeps       = 2;
-    data.aggregation_threshold = 0.02;
-    preconditioner.initialize(system_matrix, data);
+    preconditioner.initialize(system_matrix, dt * kappa / std::pow(mesh.cell_size(), 2));
   }
 
   template <int dim>
@@ -229,7 +225,7 @@ namespace dlmfd
     rhs.compress(VectorOperation::add);
     rhs_unconstrained.compress(VectorOperation::add);
 
-    TrilinosWrappers::MPI::Vector T(owned, mesh.communicator());
+    TrilinosWrappers::MPI::Vector &T = T_owned;
     T          = T_current;
     iterations = solve_cg(system_matrix, T, rhs, preconditioner, parameters.solvers.temperature_tolerance,
                           parameters.solvers.max_iterations, "temperature step", time);

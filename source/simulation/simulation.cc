@@ -14,16 +14,21 @@ namespace dlmfd
 {
   namespace
   {
-    /// |a - b|_2 / |a|_2 for ghosted vectors (0 if a = 0).
-    double relative_change(const TrilinosWrappers::MPI::Vector &a, const TrilinosWrappers::MPI::Vector &b)
+    /// |a - b|_2 / |a|_2 of ghosted vectors (0 if a = 0; NaN if not finite),
+    /// with two owned scratch vectors.
+    double relative_change(const TrilinosWrappers::MPI::Vector &a, const TrilinosWrappers::MPI::Vector &b,
+                           TrilinosWrappers::MPI::Vector &scratch_a, TrilinosWrappers::MPI::Vector &scratch_d)
     {
-      TrilinosWrappers::MPI::Vector d(a.locally_owned_elements(), a.get_mpi_communicator());
-      TrilinosWrappers::MPI::Vector a_owned(a.locally_owned_elements(), a.get_mpi_communicator());
-      a_owned = a;
-      d       = b;
-      d -= a_owned;
-      const double norm = a_owned.l2_norm();
-      const double diff = d.l2_norm();
+      if (scratch_a.size() != a.size())
+        {
+          scratch_a.reinit(a.locally_owned_elements(), a.get_mpi_communicator());
+          scratch_d.reinit(a.locally_owned_elements(), a.get_mpi_communicator());
+        }
+      scratch_a = a;
+      scratch_d = b;
+      scratch_d -= scratch_a;
+      const double norm = scratch_a.l2_norm();
+      const double diff = scratch_d.l2_norm();
       if (!std::isfinite(norm) || !std::isfinite(diff))
         return std::numeric_limits<double>::quiet_NaN();
       return norm > 0 ? diff / norm : diff;
@@ -156,15 +161,16 @@ namespace dlmfd
     const double dt      = parameters.time.time_step;
     const auto   n_steps = static_cast<unsigned int>(std::ceil(parameters.time.end_time / dt - 1e-9));
     RunSummary   summary;
+    std::array<TrilinosWrappers::MPI::Vector, 4> scratch;
     for (unsigned int step = 1; step <= n_steps; ++step)
       {
         const double time = step * dt;
         temperature_solver.solve_step(flow_solver.velocity_levels(), time);
         flow_solver.solve_step(temperature_solver.levels(), time);
 
-        const double change_u = relative_change(flow_solver.new_velocity(), flow_solver.velocity());
+        const double change_u = relative_change(flow_solver.new_velocity(), flow_solver.velocity(), scratch[0], scratch[1]);
         const double change_T =
-          relative_change(temperature_solver.new_temperature(), temperature_solver.temperature());
+          relative_change(temperature_solver.new_temperature(), temperature_solver.temperature(), scratch[2], scratch[3]);
         const double steady_residual = std::max(change_u, change_T) / dt;
         if (!std::isfinite(steady_residual))
           throw RunError("the solution is not finite (NaN or Inf) at step " + std::to_string(step) +

@@ -14,6 +14,7 @@
 
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/fe/scalar_field.h>
 
 #include <deal.II/base/function_parser.h>
@@ -104,7 +105,7 @@ namespace dlmfd
     TrilinosWrappers::SparseMatrix pressure_poisson; // B M_L^-1 B^T
     TrilinosWrappers::MPI::Vector  lumped_mass_vector, inverse_lumped_mass;
 
-    TrilinosWrappers::PreconditionAMG viscous_preconditioner;
+    DiffusionPreconditioner           viscous_preconditioner;
     TrilinosWrappers::PreconditionAMG pressure_preconditioner;
     TrilinosWrappers::SparseMatrix    pressure_preconditioner_matrix; // S + eps I, kept for ML
 
@@ -116,6 +117,9 @@ namespace dlmfd
     TrilinosWrappers::MPI::Vector p_ghosted;
     TrilinosWrappers::MPI::Vector phi;                   // last pressure increment (warm start)
     TrilinosWrappers::MPI::Vector viscous_rhs;
+    // scratch vectors of one step, allocated once
+    TrilinosWrappers::MPI::Vector         u_sharp, rhs_p, correction, pressure_acceleration;
+    mutable TrilinosWrappers::MPI::Vector u_owned;
 
     std::unique_ptr<FunctionParser<dim>> momentum_source;
 

@@ -55,7 +55,7 @@ namespace dlmfd
   Tensor<1, dim> to_dim(const Tensor<1, 2> &v)
   {
     Tensor<1, dim> r;
-    for (unsigned int d = 0; d < std::min(dim, 2); ++d)
+    for (int d = 0; d < std::min(dim, 2); ++d)
       r[d] = v[d];
     return r;
   }

@@ -12,6 +12,7 @@
 
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/fe/scalar_field.h>
 
 #include <deal.II/base/function_parser.h>
@@ -71,12 +72,13 @@ namespace dlmfd
 
     AffineConstraints<double>      constraints_T;
     TrilinosWrappers::SparseMatrix mass, stiffness, system_matrix;
-    TrilinosWrappers::PreconditionAMG preconditioner;
+    DiffusionPreconditioner        preconditioner;
     FullMatrix<double>             local_mass, local_stiffness, local_system;
 
     TrilinosWrappers::MPI::Vector T_current, T_previous, T_new; // ghosted
     TrilinosWrappers::MPI::Vector rhs;                          // constrained, for the solve
     TrilinosWrappers::MPI::Vector rhs_unconstrained;            // for the wall fluxes
+    TrilinosWrappers::MPI::Vector T_owned;                      // scratch
 
     /// For every side, the locally owned DoFs on it with the weight they
     /// count with in that side's heat flux.
