@@ -1,1 +1,32 @@
+# Command-line behaviour of the dlmfd executable: bad input ends with one
+# line on stderr naming the problem and exit code 1; results do not depend
+# on the number of MPI ranks.
+set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
+set(_dir ${CMAKE_CURRENT_SOURCE_DIR})
+macro(dlmfd_cli_error_test name expected)
+  add_test(NAME cli.${name} COMMAND bash ${_expect} $<TARGET_FILE:dlmfd> "${expected}" -- ${ARGN})
+endmacro()
+dlmfd_cli_error_test(malformed_prm "malformed.prm|Line <2>|this line is not a parameter statement" ${_dir}/malformed.prm)
+dlmfd_cli_error_test(unknown_entry "unknown_entry.prm|Line <2>|Reynold number" ${_dir}/unknown_entry.prm)
+dlmfd_cli_error_test(out_of_range "out_of_range.prm|Line <3>|time step|-0.5" ${_dir}/out_of_range.prm)
+dlmfd_cli_error_test(wrong_type "wrong_type.prm|Line <2>|time step|fast" ${_dir}/wrong_type.prm)
+dlmfd_cli_error_test(inconsistent_mesh "inconsistent.prm:2|geometry/length|whole number" ${_dir}/inconsistent.prm)
+dlmfd_cli_error_test(unknown_subsection "unknown_subsection.prm|Line <1>|nonsense" ${_dir}/unknown_subsection.prm)
+dlmfd_cli_error_test(bad_expression "sources/heat source|sin(x" ${_dir}/bad_expression.prm)
+dlmfd_cli_error_test(missing_file "no_such_file.prm|cannot open" ${_dir}/no_such_file.prm)
+dlmfd_cli_error_test(set_unknown_entry "--set|physics/Reynold number" --set "physics/Reynold number=3" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
+dlmfd_cli_error_test(set_out_of_range "--set|time/time step|-1" --set "time/time step=-1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
+dlmfd_cli_error_test(unknown_option "--frobnicate" --frobnicate)
+dlmfd_cli_error_test(unstable_run "not finite|reduce the time step" --set "time/time step=0.05" --set "output/write vtu=false"
+  --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/unstable" ${_dir}/../../prm/heated_cavity_ra1e5.prm)
 
+add_test(NAME cli.help COMMAND bash -c "$<TARGET_FILE:dlmfd> --help | grep -q 'set Reynolds number *= 1' && $<TARGET_FILE:dlmfd> --print-parameters | grep -q 'Re = rho_f U_c L_c / eta'")
+
+# 1 rank vs 2 ranks: a short Ra = 1e5 cavity transient with tight solver tolerances
+add_test(NAME cli.rank_independence
+  COMMAND bash ${_dir}/rank_independence.sh $<TARGET_FILE:dlmfd> ${DEAL_II_MPIEXEC}
+    ${_dir}/../../prm/heated_cavity_ra1e5.prm ${CMAKE_CURRENT_BINARY_DIR}/rank_independence
+    --set "geometry/cells per unit length=32" --set "time/end time=0.02" --set "time/output interval=20"
+    --set "linear solvers/velocity tolerance=1e-13" --set "linear solvers/pressure tolerance=1e-12"
+    --set "linear solvers/temperature tolerance=1e-13" --set "output/write vtu=false")
+set_tests_properties(cli.rank_independence PROPERTIES PROCESSORS 2)

@@ -4,7 +4,9 @@
 #include <dlmfd/core/input_error.h>
 
 #include <deal.II/base/function_parser.h>
+#include <deal.II/lac/vector.h>
 
+#include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -21,15 +23,25 @@ namespace dlmfd
   {
     auto        f         = std::make_unique<dealii::FunctionParser<dim>>(n_components);
     std::string variables = dim == 2 ? "x,y,t" : "x,y,z,t";
+    // FunctionParser reports muParser's message on std::cerr before it
+    // throws; catch that text to put it into the one-line error instead.
+    std::ostringstream parser_messages;
+    std::streambuf    *cerr_buffer = std::cerr.rdbuf(parser_messages.rdbuf());
     try
       {
         f->initialize(variables, expression, {{"pi", M_PI}}, /*time_dependent=*/true);
+        // deal.II compiles the expression at its first evaluation: do it now
+        dealii::Vector<double> values(n_components);
+        f->vector_value(dealii::Point<dim>(), values);
+        std::cerr.rdbuf(cerr_buffer);
       }
     catch (const dealii::ExceptionBase &e)
       {
+        std::cerr.rdbuf(cerr_buffer);
         std::ostringstream s;
         e.print_info(s);
-        throw InputError("entry <" + entry + "> = <" + expression + ">: " + one_line(s.str()));
+        throw InputError("entry <" + entry + "> = <" + expression + ">: " + one_line(parser_messages.str()) +
+                         " " + one_line(s.str()));
       }
     return f;
   }
