@@ -301,6 +301,144 @@ namespace dlmfd
     prm.leave_subsection();
   }
 
+  // --------------------------------------------------------------- particles
+  namespace
+  {
+    /// "x, y, radius, ux, uy, omega, T" (the last four optional, default 0).
+    ParticleDescription parse_particle(const std::string &text, const std::string &where)
+    {
+      std::vector<double> v;
+      try
+        {
+          for (const auto &f : Utilities::split_string_list(text, ','))
+            v.push_back(Utilities::string_to_double(f));
+        }
+      catch (...)
+        {
+          throw InputError(where + ": particle <" + text + ">: fields must be numbers");
+        }
+      if (v.size() < 3 || v.size() > 7)
+        throw InputError(where + ": particle <" + text +
+                         ">: expected x, y, radius[, ux, uy, omega, T] (3 to 7 numbers), got " +
+                         std::to_string(v.size()));
+      v.resize(7, 0.);
+      ParticleDescription d;
+      d.center              = Point<2>(v[0], v[1]);
+      d.radius              = v[2];
+      d.velocity            = Tensor<1, 2>({v[3], v[4]});
+      d.angular_velocity    = v[5];
+      d.surface_temperature = v[6];
+      return d;
+    }
+  } // namespace
+
+  void ParticleParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("particles");
+    prm.declare_entry("particles", "", Patterns::Anything(),
+                      "Particles given inline: 'x, y, radius, ux, uy, omega, T' separated by ';' "
+                      "(ux .. T optional, default 0; T is the surface temperature T_b).");
+    prm.declare_entry("particle file", "", Patterns::Anything(),
+                      "File with one particle per line: x y radius ux uy omega T ('#' comments); "
+                      "relative to the parameter file. Added to the inline particles.");
+    prm.declare_entry("motion", "fixed", Patterns::Selection("fixed|prescribed"),
+                      "fixed: U = omega = 0; prescribed: U and omega as given (constant).");
+    prm.declare_entry("temperature condition", "none",
+                      Patterns::Selection("none|fixed surface temperature"),
+                      "none, or the surface temperature T_b enforced by a boundary multiplier, (47)-(48).");
+    prm.declare_entry("multiplier quadrature", "trapezoidal", Patterns::Selection("trapezoidal|gauss"),
+                      "Rule on the Lagrangian meshes for the coupling integrals: trapezoidal (the "
+                      "mesh vertices: the paper's collocation-point-like scheme) or gauss.");
+    prm.declare_entry("surface element size", "1.25", Patterns::Double(0.1, 100.),
+                      "Length of the particle-surface elements in fluid cell sizes h (the paper: 40 "
+                      "elements at h = a/8, i.e. 1.26 h).");
+    prm.declare_entry("disk element size", "2", Patterns::Double(0.1, 100.),
+                      "Largest cell size of the disk mesh carrying the rigidity multiplier, in fluid "
+                      "cell sizes h: the 5-cell ball is refined until its cells are this small (at "
+                      "h = a/8: 80 cells; the paper's M1 has 88). Larger than h keeps Uzawa fast.");
+    prm.declare_entry("uzawa tolerance", "1e-8", Patterns::Double(1e-300, 1.),
+                      "Uzawa CG stops when the constraint residual falls to this fraction of its "
+                      "initial value (or of the constraint's scale).");
+    prm.declare_entry("uzawa max iterations", "200", Patterns::Integer(1),
+                      "An Uzawa iteration that needs more stops the run with an error.");
+    prm.leave_subsection();
+  }
+
+  void ParticleParameters::parse_parameters(ParameterHandler &prm, const std::string &prm_file)
+  {
+    prm.enter_subsection("particles");
+    particles.clear();
+    const std::string where_inline = "entry <particles/particles>";
+    for (const auto &item : Utilities::split_string_list(prm.get("particles"), ';'))
+      if (!Utilities::trim(item).empty())
+        particles.push_back(parse_particle(item, where_inline));
+    const std::string file = Utilities::trim(prm.get("particle file"));
+    if (!file.empty())
+      {
+        std::string path = file;
+        if (path[0] != '/' && prm_file.find('/') != std::string::npos)
+          path = prm_file.substr(0, prm_file.rfind('/') + 1) + path;
+        std::ifstream in(path);
+        if (!in)
+          throw InputError("entry <particles/particle file>: cannot open <" + path + ">");
+        std::string  line;
+        unsigned int number = 0;
+        while (std::getline(in, line))
+          {
+            ++number;
+            line = Utilities::trim(line.substr(0, line.find('#')));
+            if (line.empty())
+              continue;
+            std::istringstream words(line);
+            std::string        w, joined;
+            while (words >> w)
+              joined += (joined.empty() ? "" : ",") + w;
+            particles.push_back(parse_particle(joined, path + ":" + std::to_string(number)));
+          }
+      }
+    motion  = prm.get("motion") == "fixed" ? Motion::fixed : Motion::prescribed;
+    thermal = prm.get("temperature condition") == "none" ? ThermalCondition::none :
+                                                            ThermalCondition::fixed_surface_temperature;
+    quadrature = prm.get("multiplier quadrature") == "trapezoidal" ? MultiplierQuadrature::trapezoidal :
+                                                                     MultiplierQuadrature::gauss;
+    surface_element_size = prm.get_double("surface element size");
+    disk_element_size    = prm.get_double("disk element size");
+    uzawa_tolerance      = prm.get_double("uzawa tolerance");
+    uzawa_max_iterations = prm.get_integer("uzawa max iterations");
+    prm.leave_subsection();
+  }
+
+  void ParticleParameters::check(const GeometryParameters &geometry, const std::string &prm_file) const
+  {
+    const std::string where = prm_file + ": particles: ";
+    for (unsigned int i = 0; i < particles.size(); ++i)
+      {
+        const auto &p    = particles[i];
+        const auto  name = "particle " + std::to_string(i) + " at (" + std::to_string(p.center[0]) + ", " +
+                          std::to_string(p.center[1]) + ")";
+        if (p.radius <= 0)
+          throw InputError(where + name + " has radius " + std::to_string(p.radius) + " (must be positive)");
+        const bool inside_y = p.center[1] - p.radius > 0 && p.center[1] + p.radius < geometry.height;
+        const bool inside_x = geometry.periodic_in_x ?
+                                (p.center[0] >= 0 && p.center[0] < geometry.length) :
+                                (p.center[0] - p.radius > 0 && p.center[0] + p.radius < geometry.length);
+        if (!inside_x || !inside_y)
+          throw InputError(where + name + " with radius " + std::to_string(p.radius) +
+                           " is not inside the box [0, " + std::to_string(geometry.length) + "] x [0, " +
+                           std::to_string(geometry.height) + "]");
+        for (unsigned int j = 0; j < i; ++j)
+          {
+            Tensor<1, 2> d = p.center - particles[j].center;
+            if (geometry.periodic_in_x)
+              d[0] -= geometry.length * std::round(d[0] / geometry.length);
+            if (d.norm() < p.radius + particles[j].radius)
+              throw InputError(where + name + " overlaps particle " + std::to_string(j) +
+                               " (centre distance " + std::to_string(d.norm()) + " < sum of radii " +
+                               std::to_string(p.radius + particles[j].radius) + ")");
+          }
+      }
+  }
+
   // ------------------------------------------------------------ all of them
   void Parameters::declare_parameters(ParameterHandler &prm)
   {
@@ -317,9 +455,10 @@ namespace dlmfd
     FiniteElementParameters::declare_parameters(prm);
     LinearSolverParameters::declare_parameters(prm);
     OutputParameters::declare_parameters(prm);
+    ParticleParameters::declare_parameters(prm);
   }
 
-  void Parameters::parse_parameters(ParameterHandler &prm)
+  void Parameters::parse_parameters(ParameterHandler &prm, const std::string &file)
   {
     discretisation = Discretisation::finite_element;
     geometry.parse_parameters(prm);
@@ -332,6 +471,7 @@ namespace dlmfd
     fe.parse_parameters(prm);
     solvers.parse_parameters(prm);
     output.parse_parameters(prm);
+    particles.parse_parameters(prm, file);
   }
 
   void Parameters::check(const std::string &file) const
@@ -363,6 +503,7 @@ namespace dlmfd
       fail({"time"}, "time step", "must be positive");
     if (time.end_time < time.time_step)
       fail({"time"}, "end time", "must be at least one time step");
+    particles.check(geometry, file);
   }
 
   Parameters read_parameters(ParameterHandler               &prm,
@@ -421,7 +562,7 @@ namespace dlmfd
     Parameters p;
     try
       {
-        p.parse_parameters(prm);
+        p.parse_parameters(prm, file);
       }
     catch (const ExceptionBase &e)
       {

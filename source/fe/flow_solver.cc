@@ -83,6 +83,9 @@ namespace dlmfd
                                                    constraints_u);
         }
     constraints_u.close();
+    constraints_u_hom.copy_from(constraints_u);
+    for (const auto &line : constraints_u.get_lines())
+      constraints_u_hom.set_inhomogeneity(line.index, 0.);
   }
 
   template <int dim>
@@ -370,13 +373,22 @@ namespace dlmfd
   }
 
   template <int dim>
-  void FlowSolver<dim>::solve_step(const FieldLevels<dim> &temperature, const double time)
+  void FlowSolver<dim>::solve_step(const FieldLevels<dim> &temperature, const double time,
+                                   const TrilinosWrappers::MPI::Vector *multiplier_force)
   {
     const double   dt   = parameters.time.time_step;
     const auto    &sp   = parameters.solvers;
 
     // (54): the viscous step for u#
     assemble_viscous_rhs(temperature, time);
+    if (multiplier_force)
+      {
+        // as the pressure term: the force as the nodal acceleration
+        // M_L^-1 f tested with M, consistent with the multiplier step (51)
+        pressure_acceleration = *multiplier_force;
+        pressure_acceleration.scale(inverse_lumped_mass);
+        mass.vmult_add(viscous_rhs, pressure_acceleration);
+      }
     u_sharp             = u_current;
     velocity_iterations = solve_cg(viscous_matrix, u_sharp, viscous_rhs, viscous_preconditioner,
                                    sp.velocity_tolerance, sp.max_iterations, "viscous step", time);
@@ -403,6 +415,18 @@ namespace dlmfd
     // (57)
     p_new = p_current;
     p_new += phi;
+  }
+
+  template <int dim>
+  FluidField<dim> FlowSolver<dim>::multiplier_field()
+  {
+    return {&dof_u, &constraints_u, &constraints_u_hom, &inverse_lumped_mass, &u_new};
+  }
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector FlowSolver<dim>::make_force_vector() const
+  {
+    return TrilinosWrappers::MPI::Vector(owned_u, mesh.communicator());
   }
 
   template <int dim>

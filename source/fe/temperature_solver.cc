@@ -5,9 +5,13 @@
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
+
+#include <algorithm>
+#include <map>
 
 namespace dlmfd
 {
@@ -37,6 +41,7 @@ namespace dlmfd
     rhs.reinit(owned, comm);
     rhs_unconstrained.reinit(owned, comm);
     T_owned.reinit(owned, comm);
+    source_scratch.reinit(owned, comm);
 
     // Wall DoFs and their weights for the flux of each side.
     std::vector<IndexSet> on_side(n_sides);
@@ -91,6 +96,9 @@ namespace dlmfd
                                                    constraints_T);
       }
     constraints_T.close();
+    constraints_T_hom.copy_from(constraints_T);
+    for (const auto &line : constraints_T.get_lines())
+      constraints_T_hom.set_inhomogeneity(line.index, 0.);
   }
 
   template <int dim>
@@ -153,6 +161,26 @@ namespace dlmfd
     stiffness.compress(VectorOperation::add);
     system_matrix.compress(VectorOperation::add);
 
+    // M_L^-1 for the multiplier step (61): row sums of the exact mass
+    {
+      TrilinosWrappers::MPI::Vector lumped(owned, comm);
+      Vector<double>                local(n);
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < n; ++j)
+          local(i) += local_mass(i, j); // row sums are the same for both rules
+      for (const auto &cell : dof_T.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(dofs);
+            constraints_T.distribute_local_to_global(local, dofs, lumped);
+          }
+      lumped.compress(VectorOperation::add);
+      inverse_lumped_mass.reinit(owned, comm);
+      for (const auto i : owned)
+        inverse_lumped_mass[i] = constraints_T.is_constrained(i) ? 0. : 1. / lumped[i];
+      inverse_lumped_mass.compress(VectorOperation::insert);
+    }
+
     preconditioner.initialize(system_matrix, dt * kappa / std::pow(mesh.cell_size(), 2));
   }
 
@@ -168,7 +196,8 @@ namespace dlmfd
   }
 
   template <int dim>
-  void TemperatureSolver<dim>::solve_step(const FieldLevels<dim> &velocity, const double time)
+  void TemperatureSolver<dim>::solve_step(const FieldLevels<dim> &velocity, const double time,
+                                          const TrilinosWrappers::MPI::Vector *multiplier_force)
   {
     const double dt    = parameters.time.time_step;
     const double kappa = 1. / parameters.physics.peclet;
@@ -224,6 +253,17 @@ namespace dlmfd
         }
     rhs.compress(VectorOperation::add);
     rhs_unconstrained.compress(VectorOperation::add);
+    if (multiplier_force)
+      {
+        // the source as the nodal field M_L^-1 f tested with M, consistent
+        // with the multiplier step (61) (with a consistent M, the plain f
+        // makes the multiplier iteration amplify errors step by step)
+        T_owned = *multiplier_force;
+        T_owned.scale(inverse_lumped_mass);
+        mass.vmult(source_scratch, T_owned);
+        rhs += source_scratch;
+        rhs_unconstrained += source_scratch;
+      }
 
     TrilinosWrappers::MPI::Vector &T = T_owned;
     T          = T_current;
@@ -234,6 +274,18 @@ namespace dlmfd
   }
 
   template <int dim>
+  FluidField<dim> TemperatureSolver<dim>::multiplier_field()
+  {
+    return {&dof_T, &constraints_T, &constraints_T_hom, &inverse_lumped_mass, &T_new};
+  }
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector TemperatureSolver<dim>::make_force_vector() const
+  {
+    return TrilinosWrappers::MPI::Vector(owned, mesh.communicator());
+  }
+
+  template <int dim>
   void TemperatureSolver<dim>::advance()
   {
     T_previous = T_current;
@@ -241,10 +293,9 @@ namespace dlmfd
   }
 
   template <int dim>
-  std::array<double, n_sides> TemperatureSolver<dim>::wall_nusselt_numbers() const
+  TrilinosWrappers::MPI::Vector TemperatureSolver<dim>::wall_residual() const
   {
-    // residual R = (M/dt + A/(2Pe)) T^{n+1} - rhs^n at the wall nodes: the
-    // discrete form of int_wall (1/Pe) dT/dn phi_i (n outward)
+    // the discrete form of int_wall (1/Pe) dT/dn phi_i (n outward)
     TrilinosWrappers::MPI::Vector residual(owned, mesh.communicator());
     const unsigned int            n = fe.n_dofs_per_cell();
     Vector<double>                local_T(n), local_r(n);
@@ -259,7 +310,13 @@ namespace dlmfd
         }
     residual.compress(VectorOperation::add);
     residual -= rhs_unconstrained;
+    return residual;
+  }
 
+  template <int dim>
+  std::array<double, n_sides> TemperatureSolver<dim>::wall_nusselt_numbers() const
+  {
+    const auto                  residual = wall_residual();
     std::array<double, n_sides> nusselt{};
     for (unsigned int s = 0; s < n_sides; ++s)
       {
@@ -270,6 +327,30 @@ namespace dlmfd
                      mesh.side_length(s);
       }
     return nusselt;
+  }
+
+  template <int dim>
+  std::vector<std::pair<double, double>> TemperatureSolver<dim>::local_wall_nusselt(const unsigned int side) const
+  {
+    const auto residual = wall_residual();
+    std::map<types::global_dof_index, Point<dim>> points;
+    DoFTools::map_dofs_to_support_points(MappingQ1<dim>(), dof_T, points);
+    const double                           h     = mesh.cell_size();
+    const unsigned int                     along = side < 2 ? 1 : 0; // left/right run along y
+    std::vector<std::pair<double, double>> local;
+    for (const auto &[i, weight] : wall_dofs[side])
+      {
+        const double s     = points.at(i)[along];
+        const bool   end   = s < 0.5 * h || s > mesh.side_length(side) - 0.5 * h;
+        const double mass  = end ? h / 2 : h; // int_side phi_i ds
+        local.emplace_back(s, weight * residual[i] * parameters.physics.peclet / mass);
+      }
+    auto all = Utilities::MPI::gather(mesh.communicator(), local, 0);
+    std::vector<std::pair<double, double>> result;
+    for (const auto &part : all)
+      result.insert(result.end(), part.begin(), part.end());
+    std::sort(result.begin(), result.end());
+    return result;
   }
 
   template class TemperatureSolver<2>;

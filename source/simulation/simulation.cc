@@ -62,6 +62,13 @@ namespace dlmfd
     T0->set_time(0.);
     flow_solver.set_initial_conditions(*u0, *p0);
     temperature_solver.set_initial_conditions(*T0);
+    if (!parameters.particles.particles.empty())
+      {
+        static_assert(dim == 2, "particles are 2D");
+        coupling = std::make_unique<ParticleCoupling>(parameters, fluid_mesh, flow_solver, temperature_solver);
+        force_u  = flow_solver.make_force_vector();
+        force_T  = temperature_solver.make_force_vector();
+      }
     is_set_up = true;
   }
 
@@ -77,6 +84,12 @@ namespace dlmfd
                                static_cast<double>(flow_solver.last_velocity_iterations()),
                                static_cast<double>(flow_solver.last_pressure_iterations()),
                                static_cast<double>(temperature_solver.last_iterations()),
+                               coupling ? static_cast<double>(coupling->rigidity().last().iterations) : 0.,
+                               coupling ? coupling->rigidity().last().residual : 0.,
+                               coupling && coupling->surface_temperature() ?
+                                 static_cast<double>(coupling->surface_temperature()->last().iterations) : 0.,
+                               coupling && coupling->surface_temperature() ?
+                                 coupling->surface_temperature()->last().residual : 0.,
                                nusselt[0],
                                nusselt[1],
                                nusselt[2],
@@ -140,10 +153,21 @@ namespace dlmfd
           << Utilities::MPI::n_mpi_processes(comm) << " rank(s); "
           << flow_solver.pressure_null_space().size() << " pressure null vector(s) filtered"
           << std::endl;
+    if (coupling)
+      pcout << "dlmfd: " << coupling->particles().size() << " particle(s): rigidity multiplier on "
+            << coupling->rigidity().mesh().triangulation().n_active_cells() << " disk cells ("
+            << coupling->rigidity().coupling().n_dofs() << " DoFs)"
+            << (coupling->surface_temperature() ?
+                  ", temperature multiplier on " +
+                    std::to_string(coupling->surface_temperature()->mesh().triangulation().n_active_cells()) +
+                    " surface elements" :
+                  std::string())
+            << std::endl;
 
     std::vector<std::string> columns = {"time",           "step",           "kinetic_energy",
                                         "max_div_u",      "it_velocity",    "it_pressure",
-                                        "it_temperature", "Nu_left",        "Nu_right",
+                                        "it_temperature", "uzawa_it_velocity", "uzawa_residual_velocity",
+                                        "uzawa_it_temperature", "uzawa_residual_temperature", "Nu_left", "Nu_right",
                                         "Nu_bottom",      "Nu_top",         "steady_residual"};
     if (parameters.exact.enabled)
       {
@@ -156,7 +180,15 @@ namespace dlmfd
       {
         field_output = std::make_unique<FieldOutput<dim>>(out.directory, "fluid", comm);
         field_output->write(0, 0., flow_solver, temperature_solver);
+        if (coupling)
+          coupling->write_meshes(out.directory, 0, 0.);
       }
+    if (coupling)
+      particle_table = std::make_unique<CsvTable>(out.directory + "/particles.csv",
+                                                  std::vector<std::string>{"time", "step", "particle", "x", "y",
+                                                                           "radius", "Fx", "Fy", "torque", "heat",
+                                                                           "Nu_mean"},
+                                                  comm);
 
     const double dt      = parameters.time.time_step;
     const auto   n_steps = static_cast<unsigned int>(std::ceil(parameters.time.end_time / dt - 1e-9));
@@ -165,8 +197,21 @@ namespace dlmfd
     for (unsigned int step = 1; step <= n_steps; ++step)
       {
         const double time = step * dt;
-        temperature_solver.solve_step(flow_solver.velocity_levels(), time);
-        flow_solver.solve_step(temperature_solver.levels(), time);
+        if (coupling)
+          {
+            force_T = 0.;
+            coupling->add_temperature_force(force_T); // lambda_T^n of (60)
+          }
+        temperature_solver.solve_step(flow_solver.velocity_levels(), time, coupling ? &force_T : nullptr);
+        if (coupling)
+          {
+            coupling->enforce_surface_temperature(dt, time); // (61)-(62)
+            force_u = 0.;
+            coupling->add_velocity_force(force_u); // lambda^n of (49)
+          }
+        flow_solver.solve_step(temperature_solver.levels(), time, coupling ? &force_u : nullptr);
+        if (coupling)
+          coupling->enforce_rigidity(dt, time); // (51), (53)
 
         const double change_u = relative_change(flow_solver.new_velocity(), flow_solver.velocity(), scratch[0], scratch[1]);
         const double change_T =
@@ -190,6 +235,12 @@ namespace dlmfd
               summary.last[columns[c]] = row[c];
             if (field_output)
               field_output->write(step, time, flow_solver, temperature_solver);
+            if (coupling)
+              {
+                write_particle_rows(step, time);
+                if (out.write_vtu)
+                  coupling->write_meshes(out.directory, step, time);
+              }
             print_progress(step, time);
           }
         summary.steps  = step;
@@ -202,10 +253,37 @@ namespace dlmfd
             break;
           }
       }
+    write_wall_nusselt();
     if (parameters.time.steady_state_tolerance > 0 && !summary.steady)
       pcout << "dlmfd: warning: end time reached before the steady state (tolerance "
             << parameters.time.steady_state_tolerance << ")" << std::endl;
     return summary;
+  }
+
+  template <int dim>
+  void Simulation<dim>::write_particle_rows(const unsigned int step, const double time)
+  {
+    const auto d = coupling->diagnostics();
+    for (unsigned int p = 0; p < d.size(); ++p)
+      {
+        const auto &P = coupling->particles()[p];
+        particle_table->add_row({time, static_cast<double>(step), static_cast<double>(p), P.center[0], P.center[1],
+                                 P.radius, d[p].force[0], d[p].force[1], d[p].torque, d[p].heat,
+                                 d[p].heat / (2 * M_PI * P.radius)});
+      }
+  }
+
+  template <int dim>
+  void Simulation<dim>::write_wall_nusselt() const
+  {
+    // local Nusselt numbers along the left and right walls (same nodes in y)
+    const auto left  = temperature_solver.local_wall_nusselt(static_cast<unsigned int>(Side::left));
+    const auto right = temperature_solver.local_wall_nusselt(static_cast<unsigned int>(Side::right));
+    if (Utilities::MPI::this_mpi_process(comm) != 0 || left.empty() || left.size() != right.size())
+      return;
+    CsvTable table(parameters.output.directory + "/wall_nusselt.csv", {"y", "Nu_left", "Nu_right"}, comm);
+    for (unsigned int i = 0; i < left.size(); ++i)
+      table.add_row({left[i].first, left[i].second, right[i].second});
   }
 
   template class Simulation<2>;

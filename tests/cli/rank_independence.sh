@@ -14,7 +14,7 @@ import csv, sys
 a = list(csv.DictReader(open(sys.argv[1])))
 b = list(csv.DictReader(open(sys.argv[2])))
 assert len(a) == len(b) and len(a) > 0, f"row counts differ: {len(a)} vs {len(b)}"
-skip = {"it_velocity", "it_pressure", "it_temperature", "wall_time"}
+skip = {"it_velocity", "it_pressure", "it_temperature", "uzawa_it_velocity", "uzawa_it_temperature", "wall_time"}
 worst = (0.0, "")
 for ra, rb in zip(a, b):
     for col in ra:

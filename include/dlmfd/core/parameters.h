@@ -172,6 +172,50 @@ namespace dlmfd
     void        parse_parameters(ParameterHandler &prm);
   };
 
+  /// A particle as the input gives it (dimensionless, Section 2.3).
+  struct ParticleDescription
+  {
+    Point<2>     center;
+    double       radius = 0.;
+    Tensor<1, 2> velocity;                  // U
+    double       angular_velocity    = 0.; // omega
+    double       surface_temperature = 0.; // T_b of (48)
+  };
+
+  struct ParticleParameters
+  {
+    enum class Motion
+    {
+      fixed,     // U = omega = 0
+      prescribed // U, omega as given, constant
+    };
+    enum class ThermalCondition
+    {
+      none,                     // no temperature multiplier
+      fixed_surface_temperature // T = T_b on dP, (47)-(48)
+    };
+    enum class MultiplierQuadrature
+    {
+      trapezoidal, // vertices of the Lagrangian mesh: the collocation-point-like scheme
+      gauss
+    };
+
+    std::vector<ParticleDescription> particles;
+    Motion                motion               = Motion::fixed;
+    ThermalCondition      thermal              = ThermalCondition::none;
+    MultiplierQuadrature  quadrature           = MultiplierQuadrature::trapezoidal;
+    double                surface_element_size = 1.25; // in fluid cell sizes
+    double                disk_element_size    = 2.;  // in fluid cell sizes
+    double                uzawa_tolerance      = 1e-8;
+    unsigned int          uzawa_max_iterations = 200;
+
+    static void declare_parameters(ParameterHandler &prm);
+    /// Reads the entries and the particle file (if any); relative particle
+    /// file names are relative to the directory of @p prm_file.
+    void parse_parameters(ParameterHandler &prm, const std::string &prm_file);
+    /// Particles inside the box and not overlapping; InputError otherwise.
+    void check(const GeometryParameters &geometry, const std::string &prm_file) const;
+  };
   /// All parameters of one case.
   struct Parameters
   {
@@ -191,9 +235,11 @@ namespace dlmfd
     FiniteElementParameters    fe;
     LinearSolverParameters     solvers;
     OutputParameters           output;
+    ParticleParameters         particles;
 
     static void declare_parameters(ParameterHandler &prm);
-    void        parse_parameters(ParameterHandler &prm);
+    /// @p file: the parameter file, against which particle files are found.
+    void parse_parameters(ParameterHandler &prm, const std::string &file = "");
 
     /// Consistency checks across entries; throws InputError naming the
     /// entry (and its line in @p file, where the file sets it).

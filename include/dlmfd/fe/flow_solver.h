@@ -13,6 +13,7 @@
 #pragma once
 
 #include <dlmfd/core/parameters.h>
+#include <dlmfd/fe/fluid_field.h>
 #include <dlmfd/fe/fluid_mesh.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/fe/scalar_field.h>
@@ -45,9 +46,17 @@ namespace dlmfd
 
     /// One fluid sub-problem from t^n to t^{n+1} = time: viscous step (54),
     /// projection (55)-(56), pressure update (57). The temperature levels n
-    /// and n-1 enter the buoyancy term of G. The result is held as the new
-    /// solution until advance() makes it the current level.
-    void solve_step(const FieldLevels<dim> &temperature, double time);
+    /// and n-1 enter the buoyancy term of G; @p multiplier_force (condensed,
+    /// may be null) is the old multiplier's int_P lambda^n . v of (49). The
+    /// result is held as the new solution until advance() makes it the
+    /// current level; a multiplier constraint may correct it before.
+    void solve_step(const FieldLevels<dim> &temperature, double time,
+                    const TrilinosWrappers::MPI::Vector *multiplier_force = nullptr);
+
+    /// The velocity as a field a multiplier constraint acts on (51).
+    FluidField<dim> multiplier_field();
+    /// A zero non-ghosted velocity vector (for multiplier forces).
+    TrilinosWrappers::MPI::Vector make_force_vector() const;
 
     /// Makes the last computed solution the current time level.
     void advance();
@@ -95,7 +104,8 @@ namespace dlmfd
     DoFHandler<dim> dof_p;
     IndexSet        owned_u, relevant_u, owned_p, relevant_p;
 
-    AffineConstraints<double> constraints_u; // periodicity + wall velocities
+    AffineConstraints<double> constraints_u;     // periodicity + wall velocities
+    AffineConstraints<double> constraints_u_hom; // the same, homogeneous
 
     TrilinosWrappers::SparseMatrix mass;             // M (consistent or lumped, prm choice)
     TrilinosWrappers::SparseMatrix stiffness;        // A: int grad u : grad v

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <dlmfd/core/parameters.h>
+#include <dlmfd/fe/fluid_field.h>
 #include <dlmfd/fe/fluid_mesh.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/fe/scalar_field.h>
@@ -38,8 +39,15 @@ namespace dlmfd
     void setup();
     void set_initial_conditions(const Function<dim> &temperature);
 
-    /// (60) from t^n to t^{n+1} = time with the velocity levels n and n-1.
-    void solve_step(const FieldLevels<dim> &velocity, double time);
+    /// (60) from t^n to t^{n+1} = time with the velocity levels n and n-1;
+    /// @p multiplier_force (condensed, may be null) is the old multiplier's
+    /// int lambda_T^n Y of (60).
+    void solve_step(const FieldLevels<dim> &velocity, double time,
+                    const TrilinosWrappers::MPI::Vector *multiplier_force = nullptr);
+
+    /// The temperature as a field a multiplier constraint acts on (61).
+    FluidField<dim> multiplier_field();
+    TrilinosWrappers::MPI::Vector make_force_vector() const;
     void advance();
 
     const DoFHandler<dim> &dof_handler() const { return dof_T; }
@@ -55,11 +63,18 @@ namespace dlmfd
     /// periodic sides give zero up to round-off.
     std::array<double, n_sides> wall_nusselt_numbers() const;
 
+    /// The local Nusselt number at the nodes of side @p side, (coordinate
+    /// along the side, Nu), sorted, gathered on rank 0 (empty elsewhere):
+    /// the nodal residual over int phi_i ds.
+    std::vector<std::pair<double, double>> local_wall_nusselt(unsigned int side) const;
+
     const TrilinosWrappers::SparseMatrix &mass_matrix() const { return mass; }
     const TrilinosWrappers::SparseMatrix &stiffness_matrix() const { return stiffness; }
     const AffineConstraints<double>      &constraints() const { return constraints_T; }
 
   private:
+    /// R = (M/dt + A/(2Pe)) T^{n+1} - rhs^n at the DoFs of boundary cells.
+    TrilinosWrappers::MPI::Vector wall_residual() const;
     void make_constraints();
     void assemble_operators();
 
@@ -70,7 +85,8 @@ namespace dlmfd
     DoFHandler<dim> dof_T;
     IndexSet        owned, relevant;
 
-    AffineConstraints<double>      constraints_T;
+    AffineConstraints<double>      constraints_T, constraints_T_hom;
+    TrilinosWrappers::MPI::Vector  inverse_lumped_mass; // 0 on constrained DoFs
     TrilinosWrappers::SparseMatrix mass, stiffness, system_matrix;
     DiffusionPreconditioner        preconditioner;
     FullMatrix<double>             local_mass, local_stiffness, local_system;
@@ -78,7 +94,7 @@ namespace dlmfd
     TrilinosWrappers::MPI::Vector T_current, T_previous, T_new; // ghosted
     TrilinosWrappers::MPI::Vector rhs;                          // constrained, for the solve
     TrilinosWrappers::MPI::Vector rhs_unconstrained;            // for the wall fluxes
-    TrilinosWrappers::MPI::Vector T_owned;                      // scratch
+    TrilinosWrappers::MPI::Vector T_owned, source_scratch;      // scratch
 
     /// For every side, the locally owned DoFs on it with the weight they
     /// count with in that side's heat flux.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <dlmfd/core/parameters.h>
+#include <dlmfd/coupling/particle_coupling.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/fluid_mesh.h>
 #include <dlmfd/fe/temperature_solver.h>
@@ -40,6 +41,7 @@ namespace dlmfd
     const FlowSolver<dim>        &flow() const { return flow_solver; }
     const TemperatureSolver<dim> &temperature() const { return temperature_solver; }
     const FluidMesh<dim>         &mesh() const { return fluid_mesh; }
+    const ParticleCoupling       *particle_coupling() const { return coupling.get(); }
 
     /// Builds the mesh, DoFs and operators and sets the initial state,
     /// without stepping (run() calls it; tests may call it alone).
@@ -47,6 +49,8 @@ namespace dlmfd
 
   private:
     std::vector<double> statistics_row(unsigned int step, double time, double steady_residual) const;
+    void                write_particle_rows(unsigned int step, double time);
+    void                write_wall_nusselt() const;
     void                print_progress(unsigned int step, double time) const;
 
     Parameters        parameters;
@@ -57,7 +61,11 @@ namespace dlmfd
     FlowSolver<dim>        flow_solver;
     TemperatureSolver<dim> temperature_solver;
 
+    std::unique_ptr<ParticleCoupling> coupling; // null without particles
+    TrilinosWrappers::MPI::Vector     force_u, force_T;
+
     std::unique_ptr<CsvTable>         statistics;
+    std::unique_ptr<CsvTable>         particle_table;
     std::unique_ptr<FieldOutput<dim>> field_output;
     Timer                             wall_timer;
     bool                              is_set_up = false;

@@ -1,0 +1,74 @@
+// The coupling matrix of a Lagrangian mesh with a fluid field, assembled
+// through the Lagrangian quadrature points x_q (weights w_q):
+//
+//   C_ij = sum_q phi_i(x_q) psi_j(x_q) w_q,
+//
+// phi_i fluid shape functions (rows), psi_j multiplier shape functions
+// (columns), same vector component. Each rank keeps the entries of the points
+// that lie in its locally owned fluid cells. Two forms are stored: the plain
+// C (sampling a fluid field, C^T u) and C condensed with the fluid
+// constraints (spreading a multiplier into a right-hand side, C lambda).
+#pragma once
+
+#include <dlmfd/fe/fluid_field.h>
+#include <dlmfd/fe/uniform_cell_locator.h>
+#include <dlmfd/particles/lagrangian_mesh.h>
+
+#include <deal.II/lac/vector.h>
+
+#include <functional>
+
+namespace dlmfd
+{
+  template <int lagdim>
+  class CouplingOperator
+  {
+  public:
+    CouplingOperator(const LagrangianMesh<lagdim, 2> &lagrangian, const DoFHandler<2> &fluid_dofs,
+                     const AffineConstraints<double> &fluid_constraints, const UniformCellLocator<2> &locator,
+                     MPI_Comm comm);
+
+    /// f += C lambda, condensed (rows of constrained fluid DoFs moved to
+    /// their masters or dropped); f is a non-ghosted vector; compresses.
+    void spread(const Vector<double> &lambda, TrilinosWrappers::MPI::Vector &f) const;
+
+    /// s = C^T u: s_j = sum_q u_h(x_q) psi_j(x_q) w_q (u ghosted), summed over ranks.
+    void sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const;
+
+    /// m_j = int psi_j (with the coupling rule): the lumped multiplier mass.
+    const Vector<double> &lumped_mass() const { return multiplier_mass; }
+
+    /// g_j = sum_q w_q psi_j(x_q) . f(x_q, particle), e.g. the rigid velocity
+    /// (component c of f returned for component c of psi_j).
+    Vector<double> project(const std::function<double(const Point<2> &, unsigned int component,
+                                                      unsigned int particle)> &f) const;
+
+    /// An approximation of diag(C^T M^-1 C) that does not depend on the
+    /// partition: sum over the points q of sum_i (phi_i psi_j w_q)^2 / M_i
+    /// (exact for the trapezoidal rule, one point per multiplier DoF).
+    /// @p inverse_mass ghosted.
+    Vector<double> schur_diagonal(const TrilinosWrappers::MPI::Vector &inverse_mass) const;
+
+    /// sum_ij C_ij over all ranks (plain C).
+    double sum_of_entries() const;
+    /// Number of Lagrangian quadrature points (each owned by exactly one rank).
+    unsigned int n_points() const { return n_total_points; }
+    unsigned int n_dofs() const { return multiplier_mass.size(); }
+
+    struct Entry
+    {
+      types::global_dof_index fluid_dof;
+      types::global_dof_index multiplier_dof;
+      double                  value;
+    };
+    const std::vector<Entry> &plain_entries() const { return plain; }
+    const std::vector<Entry> &condensed_entries() const { return condensed; }
+
+  private:
+    const LagrangianMesh<lagdim, 2> &lagrangian;
+    MPI_Comm                         comm;
+    std::vector<Entry>               plain, condensed, per_point;
+    Vector<double>                   multiplier_mass;
+    unsigned int                     n_total_points = 0;
+  };
+} // namespace dlmfd

@@ -1,0 +1,38 @@
+// Point location on the uniform fluid mesh: the cell containing x is found
+// from its indices floor(x/h), in O(1) and without a search. The same rule on
+// every rank gives every point exactly one owner, also on a face shared by
+// two ranks' cells (an r-tree search could report the cell on either side).
+#pragma once
+
+#include <dlmfd/fe/fluid_mesh.h>
+
+#include <optional>
+#include <vector>
+
+namespace dlmfd
+{
+  template <int dim>
+  class UniformCellLocator
+  {
+  public:
+    explicit UniformCellLocator(const FluidMesh<dim> &mesh);
+
+    struct Location
+    {
+      typename Triangulation<dim>::active_cell_iterator cell;
+      Point<dim>                                        reference; // in [0,1]^dim
+    };
+
+    /// The locally owned cell that contains @p x (x wrapped into the box if
+    /// periodic in x), or nothing if another rank owns it. Throws RunError if
+    /// x is outside the box.
+    std::optional<Location> locate(const Point<dim> &x) const;
+
+  private:
+    const FluidMesh<dim>                                          &mesh;
+    unsigned int                                                   nx, ny;
+    double                                                         h;
+    std::vector<typename Triangulation<dim>::active_cell_iterator> owned_cells; // by I + nx J
+    std::vector<bool>                                              is_owned;
+  };
+} // namespace dlmfd

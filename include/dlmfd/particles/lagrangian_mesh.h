@@ -1,0 +1,47 @@
+// The Lagrangian FE meshes attached to the particles: the surface mesh
+// (dim = 1, a polygon of N segments with vertices on the circle) that carries
+// the temperature boundary multiplier of (47)-(48), and the disk mesh
+// (dim = 2, a refined 5-cell ball) that carries the rigidity multiplier of
+// (33)-(34). All particles share one Triangulation; a cell's material id is
+// the index of its particle. Every rank holds the whole mesh.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+#include <dlmfd/particles/particle.h>
+
+#include <deal.II/base/quadrature.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/tria.h>
+
+#include <vector>
+
+namespace dlmfd
+{
+  template <int dim, int spacedim = 2>
+  class LagrangianMesh
+  {
+  public:
+    /// Builds the mesh of every particle for fluid cell size @p h, with
+    /// @p n_components multiplier components (1: temperature, spacedim: velocity).
+    LagrangianMesh(const std::vector<Particle> &particles, const ParticleParameters &parameters, double h,
+                   unsigned int n_components);
+
+    const Triangulation<dim, spacedim> &triangulation() const { return tria; }
+    const DoFHandler<dim, spacedim>    &dof_handler() const { return dofs; }
+    const FiniteElement<dim, spacedim> &fe() const { return *finite_element; }
+    /// The coupling rule on each Lagrangian cell (trapezoidal or Gauss).
+    const Quadrature<dim> &quadrature() const { return rule; }
+    unsigned int           n_particles() const { return n_particle; }
+    /// The particle a DoF belongs to.
+    unsigned int particle_of_dof(types::global_dof_index i) const { return dof_particle[i]; }
+
+  private:
+    Triangulation<dim, spacedim>                    tria;
+    std::unique_ptr<FESystem<dim, spacedim>>        finite_element;
+    DoFHandler<dim, spacedim>                       dofs;
+    Quadrature<dim>                                 rule;
+    unsigned int                                    n_particle;
+    std::vector<unsigned int>                       dof_particle;
+  };
+} // namespace dlmfd

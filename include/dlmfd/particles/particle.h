@@ -1,0 +1,37 @@
+// The state of a rigid circular particle. Shared by every discretisation:
+// nothing here knows the fluid mesh.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <string>
+#include <vector>
+
+namespace dlmfd
+{
+  /// The state of one particle: its description (core/parameters.h) plus
+  /// what changes in time.
+  struct Particle : ParticleDescription
+  {
+    double orientation = 0.;
+
+    Particle() = default;
+    explicit Particle(const ParticleDescription &d)
+      : ParticleDescription(d)
+    {}
+
+    /// Rigid-body velocity U + omega x r at the point x.
+    Tensor<1, 2> rigid_velocity(const Point<2> &x) const
+    {
+      const Tensor<1, 2> r = x - center;
+      Tensor<1, 2>       v = velocity;
+      v[0] -= angular_velocity * r[1];
+      v[1] += angular_velocity * r[0];
+      return v;
+    }
+  };
+
+} // namespace dlmfd

@@ -1,0 +1,103 @@
+#include <dlmfd/particles/lagrangian_mesh.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <cmath>
+
+namespace dlmfd
+{
+  namespace
+  {
+    /// A polygon of N segments inscribed in each particle's circle, N chosen
+    /// so that a segment is about element_size * h long (at least 8).
+    void make_surface_mesh(Triangulation<1, 2> &tria, const std::vector<Particle> &particles,
+                           const double element_size_h)
+    {
+      std::vector<Point<2>>    vertices;
+      std::vector<CellData<1>> cells;
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        {
+          const auto        &P  = particles[p];
+          const unsigned int N  = std::max(8u, static_cast<unsigned int>(std::lround(2 * M_PI * P.radius / element_size_h)));
+          const unsigned int v0 = vertices.size();
+          for (unsigned int k = 0; k < N; ++k)
+            {
+              const double theta = P.orientation + 2 * M_PI * k / N;
+              vertices.emplace_back(P.center[0] + P.radius * std::cos(theta), P.center[1] + P.radius * std::sin(theta));
+            }
+          for (unsigned int k = 0; k < N; ++k)
+            {
+              CellData<1> c;
+              c.vertices[0] = v0 + k;
+              c.vertices[1] = v0 + (k + 1) % N;
+              c.material_id = p;
+              cells.push_back(c);
+            }
+        }
+      tria.create_triangulation(vertices, cells, SubCellData());
+    }
+
+    /// A 5-cell ball per particle refined until its cells are at most
+    /// element_size_h across, flattened and merged into one mesh.
+    void make_disk_mesh(Triangulation<2, 2> &tria, const std::vector<Particle> &particles,
+                        const double element_size_h)
+    {
+      std::vector<Triangulation<2>> disks(particles.size());
+      std::vector<const Triangulation<2> *> pointers;
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        {
+          Triangulation<2> ball;
+          GridGenerator::hyper_ball(ball, particles[p].center, particles[p].radius);
+          auto largest_cell = [&ball]() {
+            double d = 0;
+            for (const auto &cell : ball.active_cell_iterators())
+              d = std::max(d, cell->diameter() / std::sqrt(2.));
+            return d;
+          };
+          while (largest_cell() > element_size_h && ball.n_levels() < 12)
+            ball.refine_global(1);
+          GridGenerator::flatten_triangulation(ball, disks[p]);
+          for (const auto &cell : disks[p].active_cell_iterators())
+            cell->set_material_id(p);
+          pointers.push_back(&disks[p]);
+        }
+      if (pointers.size() == 1)
+        tria.copy_triangulation(disks[0]);
+      else
+        GridGenerator::merge_triangulations(pointers, tria, 1e-12, /*copy_manifold_ids=*/false);
+    }
+  } // namespace
+
+  template <int dim, int spacedim>
+  LagrangianMesh<dim, spacedim>::LagrangianMesh(const std::vector<Particle> &particles,
+                                                const ParticleParameters    &parameters, const double h,
+                                                const unsigned int n_components)
+    : n_particle(particles.size())
+  {
+    if constexpr (dim == 1)
+      make_surface_mesh(tria, particles, parameters.surface_element_size * h);
+    else
+      make_disk_mesh(tria, particles, parameters.disk_element_size * h);
+
+    finite_element = std::make_unique<FESystem<dim, spacedim>>(FE_Q<dim, spacedim>(1), n_components);
+    dofs.reinit(tria);
+    dofs.distribute_dofs(*finite_element);
+    rule = parameters.quadrature == ParticleParameters::MultiplierQuadrature::trapezoidal ?
+             Quadrature<dim>(QTrapezoid<dim>()) :
+             Quadrature<dim>(QGauss<dim>(2));
+
+    dof_particle.assign(dofs.n_dofs(), 0);
+    std::vector<types::global_dof_index> local(finite_element->n_dofs_per_cell());
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        cell->get_dof_indices(local);
+        for (const auto i : local)
+          dof_particle[i] = cell->material_id();
+      }
+  }
+
+  template class LagrangianMesh<1, 2>;
+  template class LagrangianMesh<2, 2>;
+} // namespace dlmfd
