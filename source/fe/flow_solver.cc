@@ -1,5 +1,6 @@
 #include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/fe/constraint_tools.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/linear_solve.h>
 
@@ -83,9 +84,7 @@ namespace dlmfd
                                                    constraints_u);
         }
     constraints_u.close();
-    constraints_u_hom.copy_from(constraints_u);
-    for (const auto &line : constraints_u.get_lines())
-      constraints_u_hom.set_inhomogeneity(line.index, 0.);
+    constraints_u_hom.copy_from(homogeneous_copy(constraints_u));
   }
 
   template <int dim>
@@ -197,10 +196,7 @@ namespace dlmfd
     lumped_mass_vector.compress(VectorOperation::add);
 
     // M_L^-1, zero on constrained rows: those velocities are not corrected
-    inverse_lumped_mass.reinit(owned_u, comm);
-    for (const auto i : owned_u)
-      inverse_lumped_mass[i] = constraints_u.is_constrained(i) ? 0. : 1. / lumped_mass_vector[i];
-    inverse_lumped_mass.compress(VectorOperation::insert);
+    inverse_lumped_mass = inverse_on_unconstrained(lumped_mass_vector, constraints_u);
 
     gradient.Tmmult(pressure_poisson, gradient, inverse_lumped_mass);
 

@@ -1,5 +1,6 @@
 #include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/fe/constraint_tools.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/fe/temperature_solver.h>
 
@@ -96,9 +97,7 @@ namespace dlmfd
                                                    constraints_T);
       }
     constraints_T.close();
-    constraints_T_hom.copy_from(constraints_T);
-    for (const auto &line : constraints_T.get_lines())
-      constraints_T_hom.set_inhomogeneity(line.index, 0.);
+    constraints_T_hom.copy_from(homogeneous_copy(constraints_T));
   }
 
   template <int dim>
@@ -175,10 +174,7 @@ namespace dlmfd
             constraints_T.distribute_local_to_global(local, dofs, lumped);
           }
       lumped.compress(VectorOperation::add);
-      inverse_lumped_mass.reinit(owned, comm);
-      for (const auto i : owned)
-        inverse_lumped_mass[i] = constraints_T.is_constrained(i) ? 0. : 1. / lumped[i];
-      inverse_lumped_mass.compress(VectorOperation::insert);
+      inverse_lumped_mass = inverse_on_unconstrained(lumped, constraints_T);
     }
 
     preconditioner.initialize(system_matrix, dt * kappa / std::pow(mesh.cell_size(), 2));
