@@ -30,3 +30,9 @@ add_test(NAME cli.rank_independence
     --set "linear solvers/velocity tolerance=1e-13" --set "linear solvers/pressure tolerance=1e-12"
     --set "linear solvers/temperature tolerance=1e-13" --set "output/write vtu=false")
 set_tests_properties(cli.rank_independence PROPERTIES PROCESSORS 2)
+
+# particles: outside the box, overlapping, malformed, missing particle file
+dlmfd_cli_error_test(particle_outside "particle_outside.prm|particle 0|not inside the box" ${_dir}/particle_outside.prm)
+dlmfd_cli_error_test(overlapping_particles "overlapping_particles.prm|particle 1|overlaps particle 0" ${_dir}/overlapping_particles.prm)
+dlmfd_cli_error_test(short_particle "short_particle.prm|particles/particles|3 to 7 numbers" ${_dir}/short_particle.prm)
+dlmfd_cli_error_test(missing_particle_file "particles/particle file|no_such_particles.txt" ${_dir}/missing_particle_file.prm)
