@@ -14,7 +14,7 @@
 #include <dlmfd/fe/fluid_field.h>
 #include <dlmfd/fe/fluid_mesh.h>
 #include <dlmfd/fe/linear_solve.h>
-#include <dlmfd/fe/scalar_field.h>
+#include <dlmfd/fe/field_levels.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/dofs/dof_handler.h>
