@@ -246,6 +246,10 @@ namespace dlmfd
     prm.declare_entry("mass matrix", "consistent", Patterns::Selection("lumped|consistent"),
                       "Mass matrix of the viscous and temperature steps. The projection "
                       "always uses the lumped one, B M_L^-1 B^T.");
+    prm.declare_entry("temperature convection", "advective", Patterns::Selection("advective|conservative"),
+                      "advective: int (u.grad T) Y, the paper's form; conservative: -int T u.grad Y, "
+                      "which conserves the heat content exactly also where the particle step leaves "
+                      "div u != 0.");
     prm.leave_subsection();
   }
   void FiniteElementParameters::parse_parameters(ParameterHandler &prm)
@@ -253,6 +257,8 @@ namespace dlmfd
     prm.enter_subsection("finite element");
     quadrature  = prm.get("quadrature") == "gauss" ? Quadrature::gauss : Quadrature::trapezoidal;
     mass_matrix = prm.get("mass matrix") == "lumped" ? MassMatrix::lumped : MassMatrix::consistent;
+    temperature_convection =
+      prm.get("temperature convection") == "advective" ? Convection::advective : Convection::conservative;
     prm.leave_subsection();
   }
 

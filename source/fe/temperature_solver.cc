@@ -211,7 +211,8 @@ namespace dlmfd
     const unsigned int               n   = fe.n_dofs_per_cell();
     const unsigned int               n_q = quadrature.size();
     std::vector<Tensor<1, dim>>      u_n(n_q), u_nm1(n_q), grad_T_n(n_q), grad_T_nm1(n_q);
-    std::vector<double>              Q(n_q);
+    std::vector<double>              Q(n_q), T_n_values(n_q), T_nm1_values(n_q);
+    const bool conservative = parameters.fe.temperature_convection == FiniteElementParameters::Convection::conservative;
     Vector<double>                   local_T(n), cell_rhs(n);
     std::vector<types::global_dof_index> dofs(n);
 
@@ -226,6 +227,11 @@ namespace dlmfd
           fe_values_u[velocities].get_function_values(*velocity.previous, u_nm1);
           fe_values.get_function_gradients(T_current, grad_T_n);
           fe_values.get_function_gradients(T_previous, grad_T_nm1);
+          if (conservative)
+            {
+              fe_values.get_function_values(T_current, T_n_values);
+              fe_values.get_function_values(T_previous, T_nm1_values);
+            }
           heat_source->value_list(fe_values.get_quadrature_points(), Q);
 
           cell->get_dof_values(T_current, local_T);
@@ -239,9 +245,21 @@ namespace dlmfd
           for (unsigned int q = 0; q < n_q; ++q)
             {
               // Adams-Bashforth convection and the heat source of (60)
-              const double f = -(1.5 * (u_n[q] * grad_T_n[q]) - 0.5 * (u_nm1[q] * grad_T_nm1[q])) + Q[q];
-              for (unsigned int i = 0; i < n; ++i)
-                cell_rhs(i) += f * fe_values.shape_value(i, q) * fe_values.JxW(q);
+              if (conservative)
+                {
+                  // -int div(u T) Y = int T u . grad Y (u = 0 or periodic on the walls):
+                  // sums to zero over all Y, whatever div u is
+                  const Tensor<1, dim> flux = 1.5 * T_n_values[q] * u_n[q] - 0.5 * T_nm1_values[q] * u_nm1[q];
+                  for (unsigned int i = 0; i < n; ++i)
+                    cell_rhs(i) += (flux * fe_values.shape_grad(i, q) + Q[q] * fe_values.shape_value(i, q)) *
+                                   fe_values.JxW(q);
+                }
+              else
+                {
+                  const double f = -(1.5 * (u_n[q] * grad_T_n[q]) - 0.5 * (u_nm1[q] * grad_T_nm1[q])) + Q[q];
+                  for (unsigned int i = 0; i < n; ++i)
+                    cell_rhs(i) += f * fe_values.shape_value(i, q) * fe_values.JxW(q);
+                }
             }
           cell->get_dof_indices(dofs);
           rhs_unconstrained.add(dofs, cell_rhs);

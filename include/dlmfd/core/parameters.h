@@ -144,8 +144,18 @@ namespace dlmfd
       lumped,
       consistent
     };
-    Quadrature quadrature  = Quadrature::gauss;
-    MassMatrix mass_matrix = MassMatrix::consistent;
+    /// Form of the temperature convection term: advective, int (u.grad T) Y
+    /// (the paper's central differences), or conservative, -int T u.grad Y,
+    /// which keeps the heat content exact where div u != 0 (inside the
+    /// particles after the particle step (51)).
+    enum class Convection
+    {
+      advective,
+      conservative
+    };
+    Quadrature quadrature             = Quadrature::gauss;
+    MassMatrix mass_matrix            = MassMatrix::consistent;
+    Convection temperature_convection = Convection::advective;
 
     static void declare_parameters(ParameterHandler &prm);
     void        parse_parameters(ParameterHandler &prm);
