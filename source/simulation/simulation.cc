@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -43,6 +44,7 @@ namespace dlmfd
     , fluid_mesh(parameters.geometry, comm)
     , flow_solver(fluid_mesh, this->parameters)
     , temperature_solver(fluid_mesh, this->parameters)
+    , timers(comm, timer_sink, TimerOutput::never, TimerOutput::wall_times)
   {}
 
   template <int dim>
@@ -50,8 +52,11 @@ namespace dlmfd
   {
     if (is_set_up)
       return;
-    flow_solver.setup();
-    temperature_solver.setup();
+    {
+      TimerOutput::Scope t(timers, "setup: fluid DoFs, matrices, AMG");
+      flow_solver.setup();
+      temperature_solver.setup();
+    }
 
     const auto &ic = parameters.initial.fields;
     auto u0 = make_function<dim>(ic.velocity, dim, "initial conditions/velocity");
@@ -65,6 +70,7 @@ namespace dlmfd
     if (!parameters.particles.particles.empty())
       {
         static_assert(dim == 2, "particles are 2D");
+        TimerOutput::Scope t(timers, "setup: Lagrangian meshes, point location, coupling");
         coupling = std::make_unique<ParticleCoupling>(parameters, fluid_mesh, flow_solver, temperature_solver);
         force_u  = flow_solver.make_force_vector();
         force_T  = temperature_solver.make_force_vector();
@@ -197,21 +203,34 @@ namespace dlmfd
     for (unsigned int step = 1; step <= n_steps; ++step)
       {
         const double time = step * dt;
+        {
+          TimerOutput::Scope t(timers, "temperature step (60)");
+          if (coupling)
+            {
+              force_T = 0.;
+              coupling->add_temperature_force(force_T); // lambda_T^n of (60)
+            }
+          temperature_solver.solve_step(flow_solver.velocity_levels(), time, coupling ? &force_T : nullptr);
+        }
         if (coupling)
           {
-            force_T = 0.;
-            coupling->add_temperature_force(force_T); // lambda_T^n of (60)
+            TimerOutput::Scope t(timers, "temperature multiplier (61)-(62)");
+            coupling->enforce_surface_temperature(dt, time);
           }
-        temperature_solver.solve_step(flow_solver.velocity_levels(), time, coupling ? &force_T : nullptr);
+        {
+          TimerOutput::Scope t(timers, "fluid step (54)-(57)");
+          if (coupling)
+            {
+              force_u = 0.;
+              coupling->add_velocity_force(force_u); // lambda^n of (49)
+            }
+          flow_solver.solve_step(temperature_solver.levels(), time, coupling ? &force_u : nullptr);
+        }
         if (coupling)
           {
-            coupling->enforce_surface_temperature(dt, time); // (61)-(62)
-            force_u = 0.;
-            coupling->add_velocity_force(force_u); // lambda^n of (49)
+            TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
+            coupling->enforce_rigidity(dt, time);
           }
-        flow_solver.solve_step(temperature_solver.levels(), time, coupling ? &force_u : nullptr);
-        if (coupling)
-          coupling->enforce_rigidity(dt, time); // (51), (53)
 
         const double change_u = relative_change(flow_solver.new_velocity(), flow_solver.velocity(), scratch[0], scratch[1]);
         const double change_T =
@@ -229,6 +248,7 @@ namespace dlmfd
         const bool last = steady || step == n_steps;
         if (step % parameters.time.output_interval == 0 || last)
           {
+            TimerOutput::Scope t(timers, "output and diagnostics");
             const auto row = statistics_row(step, time, steady_residual);
             statistics->add_row(row);
             for (unsigned int c = 0; c < columns.size(); ++c)
@@ -254,6 +274,19 @@ namespace dlmfd
           }
       }
     write_wall_nusselt();
+    {
+      // wall time per sub-step, for the benchmarks
+      const auto totals = timers.get_summary_data(TimerOutput::total_wall_time);
+      const auto counts = timers.get_summary_data(TimerOutput::n_calls);
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::ofstream f(out.directory + "/timing.csv");
+          f << "section,calls,total_seconds,seconds_per_call\n";
+          for (const auto &[name, seconds] : totals)
+            f << '"' << name << "\"," << counts.at(name) << ',' << seconds << ','
+              << seconds / std::max(1., counts.at(name)) << '\n';
+        }
+    }
     if (parameters.time.steady_state_tolerance > 0 && !summary.steady)
       pcout << "dlmfd: warning: end time reached before the steady state (tolerance "
             << parameters.time.steady_state_tolerance << ")" << std::endl;

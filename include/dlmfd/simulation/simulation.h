@@ -13,6 +13,8 @@
 
 #include <deal.II/base/timer.h>
 
+#include <sstream>
+
 #include <map>
 #include <memory>
 #include <string>
@@ -68,6 +70,8 @@ namespace dlmfd
     std::unique_ptr<CsvTable>         particle_table;
     std::unique_ptr<FieldOutput<dim>> field_output;
     Timer                             wall_timer;
+    std::ostringstream                timer_sink;
+    TimerOutput                       timers; // per sub-step wall times, written to timing.csv
     bool                              is_set_up = false;
   };
 } // namespace dlmfd
