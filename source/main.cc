@@ -12,6 +12,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,9 @@ int main(int argc, char **argv)
   const MPI_Comm                          comm = MPI_COMM_WORLD;
   const bool                               root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
 
+  // Outside the try block: its destructor (MPI-collective timer summaries)
+  // must not run while an exception unwinds.
+  std::unique_ptr<dlmfd::Simulation<DLMFD_DIMENSION>> simulation;
   try
     {
       std::vector<std::string> overrides;
@@ -80,8 +84,8 @@ int main(int argc, char **argv)
       dealii::ParameterHandler prm;
       const dlmfd::Parameters  parameters = dlmfd::read_parameters(prm, file, overrides);
 
-      dlmfd::Simulation<DLMFD_DIMENSION> simulation(parameters, comm);
-      simulation.run();
+      simulation = std::make_unique<dlmfd::Simulation<DLMFD_DIMENSION>>(parameters, comm);
+      simulation->run();
     }
   catch (const dlmfd::InputError &e)
     {
