@@ -359,9 +359,10 @@ namespace dlmfd
                       "Length of the particle-surface elements in fluid cell sizes h (the paper: 40 "
                       "elements at h = a/8, i.e. 1.26 h).");
     prm.declare_entry("disk element size", "2", Patterns::Double(0.1, 100.),
-                      "Largest cell size of the disk mesh carrying the rigidity multiplier, in fluid "
-                      "cell sizes h: the 5-cell ball is refined until its cells are this small (at "
-                      "h = a/8: 80 cells; the paper's M1 has 88). Larger than h keeps Uzawa fast.");
+                      "Mean cell size of the disk mesh carrying the rigidity multiplier, in fluid "
+                      "cell sizes h: a 12-cell balanced ball is refined until sqrt(area/cells) is this "
+                      "small (at h = a/6.4: 48 cells, h = a/12.8: 192; the paper's M1/M3 have 88/333). "
+                      "Larger than h keeps the Uzawa iteration well conditioned.");
     prm.declare_entry("uzawa tolerance", "1e-8", Patterns::Double(1e-300, 1.),
                       "Uzawa CG stops when the constraint residual falls to this fraction of its "
                       "initial value (or of the constraint's scale).");

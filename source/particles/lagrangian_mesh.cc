@@ -39,8 +39,8 @@ namespace dlmfd
       tria.create_triangulation(vertices, cells, SubCellData());
     }
 
-    /// A 5-cell ball per particle refined until its cells are at most
-    /// element_size_h across, flattened and merged into one mesh.
+    /// A 12-cell balanced ball per particle refined until its mean cell size
+    /// is at most element_size_h, flattened and merged into one mesh.
     void make_disk_mesh(Triangulation<2, 2> &tria, const std::vector<Particle> &particles,
                         const double element_size_h)
     {
@@ -49,14 +49,12 @@ namespace dlmfd
       for (unsigned int p = 0; p < particles.size(); ++p)
         {
           Triangulation<2> ball;
-          GridGenerator::hyper_ball(ball, particles[p].center, particles[p].radius);
-          auto largest_cell = [&ball]() {
-            double d = 0;
-            for (const auto &cell : ball.active_cell_iterators())
-              d = std::max(d, cell->diameter() / std::sqrt(2.));
-            return d;
-          };
-          while (largest_cell() > element_size_h && ball.n_levels() < 12)
+          GridGenerator::hyper_ball_balanced(ball, particles[p].center, particles[p].radius);
+          // refine until the mean cell size sqrt(area / cells) is at most
+          // element_size_h: a multiplier mesh coarser than the fluid mesh
+          // keeps the Uzawa iteration well conditioned
+          const double area = M_PI * particles[p].radius * particles[p].radius;
+          while (std::sqrt(area / ball.n_active_cells()) > element_size_h && ball.n_levels() < 12)
             ball.refine_global(1);
           GridGenerator::flatten_triangulation(ball, disks[p]);
           for (const auto &cell : disks[p].active_cell_iterators())
