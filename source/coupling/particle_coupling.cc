@@ -109,6 +109,28 @@ namespace dlmfd
     return d;
   }
 
+  namespace
+  {
+    /// Adds the particle index per cell to @p out, writes it as @p name in
+    /// @p directory and rewrites the PVD series @p pvd_name.
+    template <int dim>
+    void write_lagrangian_vtu(DataOut<dim, 2> &out, const Triangulation<dim, 2> &tria,
+                              const std::string &directory, const std::string &name, const std::string &pvd_name,
+                              const double time, std::vector<std::pair<double, std::string>> &series)
+    {
+      Vector<float> id(tria.n_active_cells());
+      for (const auto &cell : tria.active_cell_iterators())
+        id[cell->active_cell_index()] = cell->material_id();
+      out.add_data_vector(id, "particle");
+      out.build_patches();
+      std::ofstream f(directory + "/" + name);
+      out.write_vtu(f);
+      series.emplace_back(time, name);
+      std::ofstream pvd(directory + "/" + pvd_name);
+      DataOutBase::write_pvd_record(pvd, series);
+    }
+  } // namespace
+
   void ParticleCoupling::write_meshes(const std::string &directory, const unsigned int step, const double time)
   {
     if (Utilities::MPI::this_mpi_process(comm) != 0)
@@ -122,34 +144,17 @@ namespace dlmfd
         2, DataComponentInterpretation::component_is_part_of_vector);
       out.add_data_vector(rigid->multiplier(), std::vector<std::string>(2, "lambda"),
                           DataOut<2>::type_dof_data, kind);
-      Vector<float> id(disk.triangulation().n_active_cells());
-      for (const auto &cell : disk.triangulation().active_cell_iterators())
-        id[cell->active_cell_index()] = cell->material_id();
-      out.add_data_vector(id, "particle");
-      out.build_patches();
-      const std::string name = std::string("particle_disks_") + number + ".vtu";
-      std::ofstream     f(directory + "/" + name);
-      out.write_vtu(f);
-      disk_series.emplace_back(time, name);
-      std::ofstream pvd(directory + "/particle_disks.pvd");
-      DataOutBase::write_pvd_record(pvd, disk_series);
+      write_lagrangian_vtu(out, disk.triangulation(), directory, std::string("particle_disks_") + number + ".vtu",
+                           "particle_disks.pvd", time, disk_series);
     }
     if (surface)
       {
         DataOut<1, 2> out;
         out.attach_dof_handler(surface->dof_handler());
         out.add_data_vector(thermal->multiplier(), "lambda_T");
-        Vector<float> id(surface->triangulation().n_active_cells());
-        for (const auto &cell : surface->triangulation().active_cell_iterators())
-          id[cell->active_cell_index()] = cell->material_id();
-        out.add_data_vector(id, "particle");
-        out.build_patches();
-        const std::string name = std::string("particle_surfaces_") + number + ".vtu";
-        std::ofstream     f(directory + "/" + name);
-        out.write_vtu(f);
-        surface_series.emplace_back(time, name);
-        std::ofstream pvd(directory + "/particle_surfaces.pvd");
-        DataOutBase::write_pvd_record(pvd, surface_series);
+        write_lagrangian_vtu(out, surface->triangulation(), directory,
+                             std::string("particle_surfaces_") + number + ".vtu", "particle_surfaces.pvd", time,
+                             surface_series);
       }
   }
 } // namespace dlmfd
