@@ -73,7 +73,11 @@ namespace dlmfd
     for (const auto &[ij, v] : plain_map)
       plain.push_back({ij.first, ij.second, v});
     for (const auto &[ij, v] : condensed_map)
-      condensed.push_back({ij.first, ij.second, v});
+      {
+        condensed.push_back({ij.first, ij.second, v});
+        spread_rows.push_back(ij.first);
+      }
+    spread_values.resize(condensed.size());
 
     const unsigned int expected = lagrangian.dof_handler().get_triangulation().n_active_cells() *
                                   lagrangian.quadrature().size();
@@ -86,16 +90,11 @@ namespace dlmfd
   template <int lagdim>
   void CouplingOperator<lagdim>::spread(const Vector<double> &lambda, TrilinosWrappers::MPI::Vector &f) const
   {
-    std::vector<types::global_dof_index> rows;
-    std::vector<double>                  values;
-    rows.reserve(condensed.size());
-    values.reserve(condensed.size());
-    for (const auto &e : condensed)
-      {
-        rows.push_back(e.fluid_dof);
-        values.push_back(e.value * lambda(e.multiplier_dof));
-      }
-    f.add(rows, values);
+    // called once per Uzawa iteration: the row indices are fixed, only the
+    // values change
+    for (unsigned int k = 0; k < condensed.size(); ++k)
+      spread_values[k] = condensed[k].value * lambda(condensed[k].multiplier_dof);
+    f.add(spread_rows, spread_values);
     f.compress(VectorOperation::add);
   }
 

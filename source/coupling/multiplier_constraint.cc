@@ -24,6 +24,7 @@ namespace dlmfd
     IndexSet relevant;
     DoFTools::extract_locally_relevant_dofs(*field.dof_handler, relevant);
     owned_scratch.reinit(field.dof_handler->locally_owned_dofs(), comm);
+    solution_owned.reinit(field.dof_handler->locally_owned_dofs(), comm);
     ghosted_scratch.reinit(field.dof_handler->locally_owned_dofs(), relevant, comm);
 
     // Jacobi preconditioner of the Schur complement (per unit dt)
@@ -62,8 +63,8 @@ namespace dlmfd
     r -= s;
 
     // scale: the size C^T x would have if x were not constrained
-    owned_scratch        = *field.new_solution;
-    const double x_size  = owned_scratch.linfty_norm();
+    solution_owned       = *field.new_solution;
+    const double x_size  = solution_owned.linfty_norm();
     const double scale   = std::max({g.l2_norm(), C.lumped_mass().l2_norm() * x_size, 1e-300});
     const double target  = tolerance * scale;
 
@@ -110,12 +111,10 @@ namespace dlmfd
     // x^{n+1} = x* + dt M_L^-1 C dlambda, lambda^{n+1} = lambda^n + dlambda
     if (k > 0)
       {
-        correction(dlambda, dt, ghosted_scratch);
-        owned_scratch = *field.new_solution;
-        TrilinosWrappers::MPI::Vector c(owned_scratch);
-        c = ghosted_scratch;
-        owned_scratch += c;
-        *field.new_solution = owned_scratch;
+        correction(dlambda, dt, ghosted_scratch); // leaves dt M_L^-1 C dlambda in owned_scratch too
+        solution_owned = *field.new_solution;
+        solution_owned += owned_scratch;
+        *field.new_solution = solution_owned;
         lambda += dlambda;
       }
     last_result = {k, std::sqrt(rr) / scale};

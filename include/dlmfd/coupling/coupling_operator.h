@@ -68,6 +68,8 @@ namespace dlmfd
     const LagrangianMesh<lagdim, 2> &lagrangian;
     MPI_Comm                         comm;
     std::vector<Entry>               plain, condensed, per_point;
+    std::vector<types::global_dof_index> spread_rows;   // fluid rows of the condensed entries
+    mutable std::vector<double>          spread_values; // scratch of spread()
     Vector<double>                   multiplier_mass;
     unsigned int                     n_total_points = 0;
   };

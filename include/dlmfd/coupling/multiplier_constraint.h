@@ -59,5 +59,6 @@ namespace dlmfd
     UzawaResult                      last_result;
 
     mutable TrilinosWrappers::MPI::Vector owned_scratch, ghosted_scratch;
+    TrilinosWrappers::MPI::Vector         solution_owned;
   };
 } // namespace dlmfd

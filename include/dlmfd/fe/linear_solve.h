@@ -47,8 +47,6 @@ namespace dlmfd
       else
         jacobi.vmult(dst, src);
     }
-    bool uses_amg() const { return use_amg; }
-
     /// Above this diffusion number nu dt / h^2 AMG pays off.
     static constexpr double amg_threshold = 2.;
 
