@@ -347,8 +347,32 @@ namespace dlmfd
     prm.declare_entry("particle file", "", Patterns::Anything(),
                       "File with one particle per line: x y radius ux uy omega T ('#' comments); "
                       "relative to the parameter file. Added to the inline particles.");
-    prm.declare_entry("motion", "fixed", Patterns::Selection("fixed|prescribed"),
-                      "fixed: U = omega = 0; prescribed: U and omega as given (constant).");
+    prm.declare_entry("motion", "fixed", Patterns::Selection("fixed|prescribed|free"),
+                      "fixed: U = omega = 0; prescribed: U and omega as given (constant); free: U and "
+                      "omega from the particle equations (52), starting from the given values.");
+    prm.declare_entry("density ratio", "1", Patterns::Double(0.),
+                      "rho_r = rho_s / rho_f of (35) (free particles).");
+    prm.declare_entry("thermal expansion ratio", "0", Patterns::Double(),
+                      "beta_r = beta_s / beta_f of (36): the particle's buoyancy from its temperature, "
+                      "(rho_r beta_r - 1) Gr/Re^2 in (52). 0 (the paper's cases): the particle's density "
+                      "does not change with temperature.");
+    prm.declare_entry("rigidity multiplier", "disk mesh", Patterns::Selection("disk mesh|collocation elements"),
+                      "disk mesh: Q1 multiplier on a quadrilateral disk mesh, coupled through its "
+                      "quadrature points; collocation elements: the paper's Fig. 2, a constant "
+                      "multiplier on small circular elements on concentric rings.");
+    prm.declare_entry("collocation element radius", "1.1", Patterns::Double(0.1, 100.),
+                      "Radius of the collocation elements in fluid cell sizes h (the paper: slightly "
+                      "larger than h, for the Uzawa convergence).");
+    prm.declare_entry("collocation ring spacing", "2", Patterns::Double(0.1, 100.),
+                      "Distance of the rings of collocation-element centres, in fluid cell sizes h "
+                      "(the outer ring lies one element radius inside the surface). 2: elements of "
+                      "radius 1.1 h just overlap; much closer rings make the Uzawa iteration slow.");
+    prm.declare_entry("collocation boundary points", "4", Patterns::Integer(3, 64),
+                      "N points on each collocation element's boundary (centre weight N/2; the paper: "
+                      "4 is enough at h = a/8).");
+    prm.declare_entry("channel shift height", "0", Patterns::Double(0.),
+                      "The infinite channel of Section 4.2: when a particle centre falls below this "
+                      "height above the bottom, all fields and particles are shifted up one cell. 0: off.");
     prm.declare_entry("temperature condition", "none",
                       Patterns::Selection("none|fixed surface temperature"),
                       "none, or the surface temperature T_b enforced by a boundary multiplier, (47)-(48).");
@@ -403,7 +427,16 @@ namespace dlmfd
             particles.push_back(parse_particle(joined, path + ":" + std::to_string(number)));
           }
       }
-    motion  = prm.get("motion") == "fixed" ? Motion::fixed : Motion::prescribed;
+    motion = prm.get("motion") == "fixed" ? Motion::fixed :
+             prm.get("motion") == "prescribed" ? Motion::prescribed : Motion::free;
+    density_ratio               = prm.get_double("density ratio");
+    thermal_expansion_ratio     = prm.get_double("thermal expansion ratio");
+    rigidity_multiplier         = prm.get("rigidity multiplier") == "disk mesh" ? RigidityMultiplier::disk_mesh :
+                                                                                 RigidityMultiplier::collocation_elements;
+    collocation_element_radius  = prm.get_double("collocation element radius");
+    collocation_boundary_points = prm.get_integer("collocation boundary points");
+    collocation_ring_spacing    = prm.get_double("collocation ring spacing");
+    channel_shift_height        = prm.get_double("channel shift height");
     thermal = prm.get("temperature condition") == "none" ? ThermalCondition::none :
                                                             ThermalCondition::fixed_surface_temperature;
     quadrature = prm.get("multiplier quadrature") == "trapezoidal" ? MultiplierQuadrature::trapezoidal :
@@ -510,6 +543,12 @@ namespace dlmfd
       fail({"time"}, "time step", "must be positive");
     if (time.end_time < time.time_step)
       fail({"time"}, "end time", "must be at least one time step");
+    if (particles.motion == ParticleParameters::Motion::free && particles.density_ratio <= 0.)
+      fail({"particles"}, "density ratio", "must be positive for free particles");
+    if (particles.channel_shift_height > 0. && particles.motion == ParticleParameters::Motion::fixed)
+      fail({"particles"}, "channel shift height", "needs moving particles (motion = free or prescribed)");
+    if (particles.channel_shift_height >= geometry.height)
+      fail({"particles"}, "channel shift height", "must be below the top of the box");
     particles.check(geometry, file);
   }
 

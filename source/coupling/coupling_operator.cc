@@ -1,72 +1,59 @@
 #include <dlmfd/coupling/coupling_operator.h>
 #include <dlmfd/core/input_error.h>
 
-#include <deal.II/fe/fe_values.h>
-#include <deal.II/fe/mapping_q1.h>
 
 #include <map>
 
 namespace dlmfd
 {
-  template <int lagdim>
-  CouplingOperator<lagdim>::CouplingOperator(const LagrangianMesh<lagdim, 2> &lagrangian,
-                                             const DoFHandler<2>             &fluid_dofs,
-                                             const AffineConstraints<double> &fluid_constraints,
-                                             const UniformCellLocator<2> &locator, MPI_Comm comm)
-    : lagrangian(lagrangian)
+  CouplingOperator::CouplingOperator(const MultiplierSupport &multiplier, const DoFHandler<2> &fluid_dofs,
+                                     const AffineConstraints<double> &fluid_constraints,
+                                     const UniformCellLocator<2> &locator, MPI_Comm comm)
+    : multiplier(multiplier)
     , comm(comm)
   {
-    const auto           &lag_fe = lagrangian.fe();
-    const auto           &fe     = fluid_dofs.get_fe();
-    MappingQ1<lagdim, 2>  mapping;
-    FEValues<lagdim, 2>   lag_values(mapping, lag_fe, lagrangian.quadrature(),
-                                     update_values | update_quadrature_points | update_JxW_values);
-    const unsigned int    n_lag = lag_fe.n_dofs_per_cell(), n_fluid = fe.n_dofs_per_cell();
-    std::vector<types::global_dof_index> lag_dofs(n_lag), fluid_dof_indices(n_fluid);
+    const auto &points = multiplier.points();
+    const auto &fe     = fluid_dofs.get_fe();
+    const unsigned int n_fluid = fe.n_dofs_per_cell();
+    std::vector<types::global_dof_index> fluid_dof_indices(n_fluid);
     std::map<std::pair<types::global_dof_index, types::global_dof_index>, double> plain_map, condensed_map;
 
-    multiplier_mass.reinit(lagrangian.dof_handler().n_dofs());
+    multiplier_mass.reinit(multiplier.n_dofs());
     unsigned int n_local_points = 0;
-    for (const auto &lag_cell : lagrangian.dof_handler().active_cell_iterators())
+    for (unsigned int q = 0; q < points.size(); ++q)
       {
-        lag_values.reinit(lag_cell);
-        lag_cell->get_dof_indices(lag_dofs);
-        for (unsigned int q = 0; q < lagrangian.quadrature().size(); ++q)
-          {
-            const double w = lag_values.JxW(q);
-            for (unsigned int j = 0; j < n_lag; ++j)
-              multiplier_mass(lag_dofs[j]) += lag_values.shape_value(j, q) * w;
+        const double w = points.weight[q];
+        for (unsigned int k = points.first_shape[q]; k < points.first_shape[q + 1]; ++k)
+          multiplier_mass(points.shapes[k].dof) += points.shapes[k].value * w;
 
-            const auto location = locator.locate(lag_values.quadrature_point(q));
-            if (!location)
+        const auto location = locator.locate(points.location[q]);
+        if (!location)
+          continue;
+        ++n_local_points;
+        typename DoFHandler<2>::active_cell_iterator fluid_cell(&fluid_dofs.get_triangulation(),
+                                                               location->cell->level(), location->cell->index(),
+                                                               &fluid_dofs);
+        fluid_cell->get_dof_indices(fluid_dof_indices);
+        for (unsigned int i = 0; i < n_fluid; ++i)
+          {
+            const unsigned int c_i = fe.system_to_component_index(i).first;
+            const double       phi = fe.shape_value(i, location->reference);
+            if (phi == 0.)
               continue;
-            ++n_local_points;
-            typename DoFHandler<2>::active_cell_iterator fluid_cell(&fluid_dofs.get_triangulation(),
-                                                                   location->cell->level(),
-                                                                   location->cell->index(), &fluid_dofs);
-            fluid_cell->get_dof_indices(fluid_dof_indices);
-            for (unsigned int i = 0; i < n_fluid; ++i)
+            for (unsigned int k = points.first_shape[q]; k < points.first_shape[q + 1]; ++k)
               {
-                const unsigned int c_i = fe.system_to_component_index(i).first;
-                const double       phi = fe.shape_value(i, location->reference);
-                if (phi == 0.)
+                const auto &psi = points.shapes[k];
+                if (psi.component != c_i)
                   continue;
-                for (unsigned int j = 0; j < n_lag; ++j)
-                  {
-                    if (lag_fe.system_to_component_index(j).first != c_i)
-                      continue;
-                    const double v = phi * lag_values.shape_value(j, q) * w;
-                    if (v == 0.)
-                      continue;
-                    const auto row = fluid_dof_indices[i];
-                    per_point.push_back({row, lag_dofs[j], v});
-                    plain_map[{row, lag_dofs[j]}] += v;
-                    if (!fluid_constraints.is_constrained(row))
-                      condensed_map[{row, lag_dofs[j]}] += v;
-                    else if (const auto *entries = fluid_constraints.get_constraint_entries(row))
-                      for (const auto &[master, a] : *entries) // periodic: to the master
-                        condensed_map[{master, lag_dofs[j]}] += a * v;
-                  }
+                const double v = phi * psi.value * w;
+                const auto   row = fluid_dof_indices[i];
+                per_point.push_back({row, psi.dof, v});
+                plain_map[{row, psi.dof}] += v;
+                if (!fluid_constraints.is_constrained(row))
+                  condensed_map[{row, psi.dof}] += v;
+                else if (const auto *entries = fluid_constraints.get_constraint_entries(row))
+                  for (const auto &[master, a] : *entries) // periodic: to the master
+                    condensed_map[{master, psi.dof}] += a * v;
               }
           }
       }
@@ -79,16 +66,13 @@ namespace dlmfd
       }
     spread_values.resize(condensed.size());
 
-    const unsigned int expected = lagrangian.dof_handler().get_triangulation().n_active_cells() *
-                                  lagrangian.quadrature().size();
     n_total_points = Utilities::MPI::sum(n_local_points, comm);
-    if (n_total_points != expected)
-      throw RunError("coupling: " + std::to_string(expected - n_total_points) + " of " +
-                     std::to_string(expected) + " Lagrangian points were not found in the fluid mesh");
+    if (n_total_points != points.size())
+      throw RunError("coupling: " + std::to_string(points.size() - n_total_points) + " of " +
+                     std::to_string(points.size()) + " multiplier points were not found in the fluid mesh");
   }
 
-  template <int lagdim>
-  void CouplingOperator<lagdim>::spread(const Vector<double> &lambda, TrilinosWrappers::MPI::Vector &f) const
+  void CouplingOperator::spread(const Vector<double> &lambda, TrilinosWrappers::MPI::Vector &f) const
   {
     // called once per Uzawa iteration: the row indices are fixed, only the
     // values change
@@ -98,8 +82,7 @@ namespace dlmfd
     f.compress(VectorOperation::add);
   }
 
-  template <int lagdim>
-  void CouplingOperator<lagdim>::sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
+  void CouplingOperator::sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
   {
     s.reinit(multiplier_mass.size());
     for (const auto &e : plain)
@@ -107,30 +90,21 @@ namespace dlmfd
     Utilities::MPI::sum(s, comm, s);
   }
 
-  template <int lagdim>
-  Vector<double> CouplingOperator<lagdim>::project(
+  Vector<double> CouplingOperator::project(
     const std::function<double(const Point<2> &, unsigned int, unsigned int)> &f) const
   {
-    Vector<double>       g(multiplier_mass.size());
-    MappingQ1<lagdim, 2> mapping;
-    FEValues<lagdim, 2>  lag_values(mapping, lagrangian.fe(), lagrangian.quadrature(),
-                                   update_values | update_quadrature_points | update_JxW_values);
-    std::vector<types::global_dof_index> lag_dofs(lagrangian.fe().n_dofs_per_cell());
-    for (const auto &cell : lagrangian.dof_handler().active_cell_iterators())
-      {
-        lag_values.reinit(cell);
-        cell->get_dof_indices(lag_dofs);
-        for (unsigned int q = 0; q < lagrangian.quadrature().size(); ++q)
-          for (unsigned int j = 0; j < lag_dofs.size(); ++j)
-            g(lag_dofs[j]) += lag_values.shape_value(j, q) * lag_values.JxW(q) *
-                              f(lag_values.quadrature_point(q), lagrangian.fe().system_to_component_index(j).first,
-                                cell->material_id());
-      }
+    const auto    &points = multiplier.points();
+    Vector<double> g(multiplier_mass.size());
+    for (unsigned int q = 0; q < points.size(); ++q)
+      for (unsigned int k = points.first_shape[q]; k < points.first_shape[q + 1]; ++k)
+        {
+          const auto &psi = points.shapes[k];
+          g(psi.dof) += psi.value * points.weight[q] * f(points.location[q], psi.component, points.particle[q]);
+        }
     return g;
   }
 
-  template <int lagdim>
-  Vector<double> CouplingOperator<lagdim>::schur_diagonal(const TrilinosWrappers::MPI::Vector &inverse_mass) const
+  Vector<double> CouplingOperator::schur_diagonal(const TrilinosWrappers::MPI::Vector &inverse_mass) const
   {
     Vector<double> d(multiplier_mass.size());
     for (const auto &e : per_point)
@@ -139,8 +113,7 @@ namespace dlmfd
     return d;
   }
 
-  template <int lagdim>
-  double CouplingOperator<lagdim>::sum_of_entries() const
+  double CouplingOperator::sum_of_entries() const
   {
     double s = 0;
     for (const auto &e : plain)
@@ -148,6 +121,4 @@ namespace dlmfd
     return Utilities::MPI::sum(s, comm);
   }
 
-  template class CouplingOperator<1>;
-  template class CouplingOperator<2>;
 } // namespace dlmfd

@@ -27,33 +27,83 @@ namespace dlmfd
   ParticleCoupling::ParticleCoupling(const Parameters &parameters, const FluidMesh<2> &mesh, FlowSolver<2> &flow,
                                      TemperatureSolver<2> &temperature)
     : parameters(parameters)
+    , mesh(mesh)
     , state(make_particles(parameters.particles))
     , locator(mesh)
-    , disk(state, parameters.particles, mesh.cell_size(), 2)
     , comm(mesh.communicator())
   {
-    rigid = std::make_unique<MultiplierConstraint<2>>("rigidity", disk, flow.multiplier_field(), locator,
-                                                      parameters.particles, comm);
+    const auto &pp = parameters.particles;
+    const MultiplierSupport *rigid_support = nullptr;
+    if (pp.rigidity_multiplier == ParticleParameters::RigidityMultiplier::disk_mesh)
+      {
+        disk          = std::make_unique<LagrangianMesh<2, 2>>(state, pp, mesh.cell_size(), 2);
+        rigid_support = disk.get();
+      }
+    else
+      {
+        collocation   = std::make_unique<CollocationElements>(state, pp, mesh.cell_size());
+        rigid_support = collocation.get();
+      }
+    rigid = std::make_unique<MultiplierConstraint>("rigidity", *rigid_support, flow.multiplier_field(), locator, pp,
+                                                   comm);
+    if (pp.thermal == ParticleParameters::ThermalCondition::fixed_surface_temperature)
+      {
+        surface = std::make_unique<LagrangianMesh<1, 2>>(state, pp, mesh.cell_size(), 1);
+        thermal = std::make_unique<MultiplierConstraint>("surface temperature", *surface,
+                                                         temperature.multiplier_field(), locator, pp, comm);
+      }
+    const auto tfield       = temperature.multiplier_field();
+    temperature_dofs        = tfield.dof_handler;
+    temperature_constraints = tfield.constraints;
+    if (free_motion() && parameters.physics.grashof != 0.)
+      temperature_disk = std::make_unique<LagrangianMesh<2, 2>>(state, pp, mesh.cell_size(), 1);
+
+    for (const auto &P : state)
+      {
+        old_velocity.push_back(P.velocity);
+        old_angular_velocity.push_back(P.angular_velocity);
+      }
+    acceleration.assign(state.size(), Tensor<1, 2>());
+    angular_acceleration.assign(state.size(), 0.);
+    update_geometry();
+  }
+
+  void ParticleCoupling::update_geometry()
+  {
+    const auto &C = rigid->coupling();
     // (53): u = U + omega x r, sampled like the fluid velocity
-    rigid_target = rigid->coupling().project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
+    rigid_target = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
       return state[p].rigid_velocity(x)[c];
     });
-    // torque = -int r x lambda = -sum_j lambda_j int psi_j (r x e_c)
-    torque_weights = rigid->coupling().project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
+    // torque = -int r x lambda = -sum_j lambda_j int psi_j (e_z x r)_c
+    torque_weights = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
       const Tensor<1, 2> r = x - state[p].center;
       return c == 0 ? -r[1] : r[0];
     });
-
-    if (parameters.particles.thermal == ParticleParameters::ThermalCondition::fixed_surface_temperature)
+    if (free_motion())
       {
-        surface = std::make_unique<LagrangianMesh<1, 2>>(state, parameters.particles, mesh.cell_size(), 1);
-        thermal = std::make_unique<MultiplierConstraint<1>>("surface temperature", *surface,
-                                                            temperature.multiplier_field(), locator,
-                                                            parameters.particles, comm);
-        // (62): int_dP T_b zeta
-        temperature_target = thermal->coupling().project(
-          [this](const Point<2> &, unsigned int, const unsigned int p) { return state[p].surface_temperature; });
+        // the rigid-body modes of every free particle: R V = sum of these times (U_x, U_y, omega)
+        rigid_modes.clear();
+        for (unsigned int p = 0; p < state.size(); ++p)
+          for (unsigned int k = 0; k < 3; ++k)
+            rigid_modes.push_back(C.project([&](const Point<2> &x, const unsigned int c, const unsigned int q) {
+              if (q != p)
+                return 0.;
+              if (k < 2)
+                return c == k ? 1. : 0.;
+              const Tensor<1, 2> r = x - state[p].center;
+              return c == 0 ? -r[1] : r[0];
+            }));
       }
+    if (thermal)
+      // (62): int_dP T_b zeta
+      temperature_target =
+        thermal->coupling().project([this](const Point<2> &, unsigned int, const unsigned int p) {
+          return state[p].surface_temperature;
+        });
+    if (temperature_disk)
+      temperature_sampling = std::make_unique<CouplingOperator>(*temperature_disk, *temperature_dofs,
+                                                                *temperature_constraints, locator, comm);
   }
 
   void ParticleCoupling::add_temperature_force(TrilinosWrappers::MPI::Vector &f) const
@@ -73,31 +123,172 @@ namespace dlmfd
     rigid->add_old_multiplier_force(f);
   }
 
-  void ParticleCoupling::enforce_rigidity(const double dt, const double time)
+  void ParticleCoupling::enforce_rigidity(const double dt, const double time, const FieldLevels<2> &temperature)
   {
-    rigid->enforce(rigid_target, dt, time);
+    if (!free_motion())
+      {
+        rigid->enforce(rigid_target, dt, time);
+        return;
+      }
+    // (52) for every free particle: K (V^{n+1} - V^n)/dt = F - R^T lambda^{n+1}
+    const auto  &pp    = parameters.particles;
+    const auto  &phys  = parameters.physics;
+    const auto  &g_hat = phys.gravity_direction;
+    const double beta  = (pp.density_ratio * pp.thermal_expansion_ratio - 1.) * phys.buoyancy_coefficient();
+
+    // int_P T and int_P T g.(e_z x r) at 3/2 T^n - 1/2 T^{n-1}, from the scalar disk mesh
+    std::vector<double> T_integral(state.size(), 0.), T_moment(state.size(), 0.);
+    if (temperature_sampling && beta != 0.)
+      {
+        Vector<double> s_now, s_old;
+        temperature_sampling->sample(*temperature.current, s_now);
+        temperature_sampling->sample(*temperature.previous, s_old);
+        const auto moment = temperature_sampling->project([&](const Point<2> &x, unsigned int, const unsigned int p) {
+          const Tensor<1, 2> r = x - state[p].center;
+          return -g_hat[0] * r[1] + g_hat[1] * r[0];
+        });
+        const auto &m = temperature_sampling->lumped_mass();
+        for (unsigned int j = 0; j < s_now.size(); ++j)
+          {
+            const unsigned int p = temperature_disk->particle_of_dof(j);
+            const double       T = 1.5 * s_now(j) - 0.5 * s_old(j); // int T psi_j
+            T_integral[p] += T;
+            T_moment[p] += T * moment(j) / m(j); // nodal value of g.(e_z x r)
+          }
+      }
+
+    RigidBodyModes bodies;
+    bodies.modes = rigid_modes;
+    bodies.mass_over_dt.reinit(3 * state.size());
+    bodies.rhs.reinit(3 * state.size());
+    const auto &lambda = rigid->multiplier();
+    for (unsigned int p = 0; p < state.size(); ++p)
+      {
+        const auto  &P       = state[p];
+        const double area    = P.area();
+        const double excess  = pp.density_ratio - 1.;
+        const double K[3]    = {excess * area, excess * area, excess * P.moment_of_inertia()};
+        const double V[3]    = {P.velocity[0], P.velocity[1], P.angular_velocity};
+        const double F[3]    = {excess * area * phys.froude * g_hat[0] - beta * T_integral[p] * g_hat[0],
+                                excess * area * phys.froude * g_hat[1] - beta * T_integral[p] * g_hat[1],
+                                -beta * T_moment[p]};
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            const unsigned int i = 3 * p + k;
+            bodies.mass_over_dt(i) = K[k] / dt;
+            bodies.rhs(i)          = F[k] - (rigid_modes[i] * lambda) + K[k] * V[k] / dt;
+          }
+      }
+    rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
+    for (unsigned int p = 0; p < state.size(); ++p)
+      {
+        auto &P                 = state[p];
+        old_velocity[p]         = P.velocity;
+        old_angular_velocity[p] = P.angular_velocity;
+        P.velocity              = Tensor<1, 2>({bodies.velocity(3 * p), bodies.velocity(3 * p + 1)});
+        P.angular_velocity      = bodies.velocity(3 * p + 2);
+        acceleration[p]         = (P.velocity - old_velocity[p]) / dt;
+        angular_acceleration[p] = (P.angular_velocity - old_angular_velocity[p]) / dt;
+      }
+  }
+
+  void ParticleCoupling::move_particles(const double dt, const double time)
+  {
+    if (parameters.particles.motion == ParticleParameters::Motion::fixed)
+      return;
+    const auto  &geometry = parameters.geometry;
+    const double h        = mesh.cell_size();
+    for (unsigned int p = 0; p < state.size(); ++p)
+      {
+        auto              &P = state[p];
+        const Tensor<1, 2> U = free_motion() ? 0.5 * (old_velocity[p] + P.velocity) : P.velocity;
+        const double       w = free_motion() ? 0.5 * (old_angular_velocity[p] + P.angular_velocity) : P.angular_velocity;
+        const Tensor<1, 2> step = dt * U;
+        char               m[320];
+        if (step.norm() > h)
+          {
+            std::snprintf(m, sizeof(m),
+                          "particle %u moved %.3g > one cell (h = %.3g) in one time step at t = %.6g "
+                          "(|U| = %.3g): reduce the time step",
+                          p, step.norm(), h, time, U.norm());
+            throw RunError(m);
+          }
+        P.center += step;
+        P.orientation += dt * w;
+        if (geometry.periodic_in_x)
+          P.center[0] -= geometry.length * std::floor(P.center[0] / geometry.length);
+        const bool inside = P.center[1] - P.radius > 0 && P.center[1] + P.radius < geometry.height &&
+                            (geometry.periodic_in_x ||
+                             (P.center[0] - P.radius > 0 && P.center[0] + P.radius < geometry.length));
+        if (!inside)
+          {
+            std::snprintf(m, sizeof(m),
+                          "particle %u (radius %.3g) left the box [0, %g] x [0, %g] at t = %.6g: centre (%.6g, %.6g)",
+                          p, P.radius, geometry.length, geometry.height, time, P.center[0], P.center[1]);
+            throw RunError(m);
+          }
+      }
+    for (unsigned int p = 0; p < state.size(); ++p)
+      for (unsigned int q = 0; q < p; ++q)
+        {
+          Tensor<1, 2> d = state[p].center - state[q].center;
+          if (geometry.periodic_in_x)
+            d[0] -= geometry.length * std::round(d[0] / geometry.length);
+          if (d.norm() < state[p].radius + state[q].radius)
+            {
+              char m[256];
+              std::snprintf(m, sizeof(m),
+                            "particles %u and %u overlap at t = %.6g (centre distance %.4g < %.4g); "
+                            "there is no collision model yet",
+                            q, p, time, d.norm(), state[p].radius + state[q].radius);
+              throw RunError(m);
+            }
+        }
+    update_positions();
+  }
+
+  void ParticleCoupling::shift_up(const double distance)
+  {
+    for (auto &P : state)
+      P.center[1] += distance;
+    shifted += distance;
+    update_positions();
+  }
+
+  void ParticleCoupling::update_positions()
+  {
+    if (disk)
+      disk->move(state);
+    if (collocation)
+      collocation->move(state);
+    rigid->update_geometry();
+    if (surface)
+      {
+        surface->move(state);
+        thermal->update_geometry();
+      }
+    if (temperature_disk)
+      temperature_disk->move(state);
+    update_geometry();
   }
 
   std::vector<ParticleCoupling::Diagnostics> ParticleCoupling::diagnostics() const
   {
     std::vector<Diagnostics> d(state.size());
-    const auto              &lambda = rigid->multiplier();
-    const auto              &m      = rigid->coupling().lumped_mass();
-    const auto              &fe     = disk.fe();
-    // component of each disk DoF (Q1 system: DoFs of one support point are consecutive)
-    std::vector<unsigned int>            component(disk.dof_handler().n_dofs());
-    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    for (const auto &cell : disk.dof_handler().active_cell_iterators())
-      {
-        cell->get_dof_indices(dofs);
-        for (unsigned int k = 0; k < dofs.size(); ++k)
-          component[dofs[k]] = fe.system_to_component_index(k).first;
-      }
+    const auto              &lambda  = rigid->multiplier();
+    const auto              &m       = rigid->coupling().lumped_mass();
+    const auto              &support = rigid->support();
     for (unsigned int j = 0; j < lambda.size(); ++j)
       {
-        auto &dp = d[disk.particle_of_dof(j)];
-        dp.force[component[j]] -= lambda(j) * m(j);
+        auto &dp = d[support.particle_of_dof(j)];
+        dp.force[support.component_of_dof(j)] -= lambda(j) * m(j);
         dp.torque -= lambda(j) * torque_weights(j);
+      }
+    for (unsigned int p = 0; p < state.size(); ++p)
+      {
+        // F^H = -int lambda + (M / rho_r) dU/dt: M / rho_r is the area in units of rho_f
+        d[p].force += state[p].area() * acceleration[p];
+        d[p].torque += state[p].moment_of_inertia() * angular_acceleration[p];
       }
     if (thermal)
       {
@@ -137,14 +328,15 @@ namespace dlmfd
       return;
     char number[16];
     std::snprintf(number, sizeof(number), "%06u", step);
+    if (disk)
     {
       DataOut<2> out;
-      out.attach_dof_handler(disk.dof_handler());
+      out.attach_dof_handler(disk->dof_handler());
       const std::vector<DataComponentInterpretation::DataComponentInterpretation> kind(
         2, DataComponentInterpretation::component_is_part_of_vector);
       out.add_data_vector(rigid->multiplier(), std::vector<std::string>(2, "lambda"),
                           DataOut<2>::type_dof_data, kind);
-      write_lagrangian_vtu(out, disk.triangulation(), directory, std::string("particle_disks_") + number + ".vtu",
+      write_lagrangian_vtu(out, disk->triangulation(), directory, std::string("particle_disks_") + number + ".vtu",
                            "particle_disks.pvd", time, disk_series);
     }
     if (surface)

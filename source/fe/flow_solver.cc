@@ -434,6 +434,33 @@ namespace dlmfd
   }
 
   template <int dim>
+  void FlowSolver<dim>::shift_up_one_cell()
+  {
+    if (!velocity_shift)
+      {
+        velocity_shift = std::make_unique<CellShift<dim>>(dof_u, mesh.cell_size());
+        pressure_shift = std::make_unique<CellShift<dim>>(dof_p, mesh.cell_size());
+      }
+    auto far_field = make_function<dim>(parameters.initial.fields.velocity, dim, "initial conditions/velocity");
+    for (auto *u : {&u_current, &u_previous})
+      {
+        velocity_shift->apply(*u, [&](const Point<dim> &x, const unsigned int c) { return far_field->value(x, c); });
+        u_owned = *u;
+        constraints_u.distribute(u_owned);
+        *u = u_owned;
+      }
+    u_new = u_current;
+    // the pressure of the bottom row stays (the far field is at rest)
+    p_ghosted.reinit(owned_p, relevant_p, mesh.communicator());
+    p_ghosted = p_current;
+    pressure_shift->apply(p_ghosted, {});
+    p_current = p_ghosted;
+    remove_null_space(p_current);
+    p_new = p_current;
+    phi   = 0.;
+  }
+
+  template <int dim>
   double FlowSolver<dim>::kinetic_energy() const
   {
     const QGauss<dim>                quadrature(2);

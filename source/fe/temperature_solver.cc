@@ -307,6 +307,22 @@ namespace dlmfd
   }
 
   template <int dim>
+  void TemperatureSolver<dim>::shift_up_one_cell()
+  {
+    if (!shift)
+      shift = std::make_unique<CellShift<dim>>(dof_T, mesh.cell_size());
+    auto far_field = make_function<dim>(parameters.initial.fields.temperature, 1, "initial conditions/temperature");
+    for (auto *T : {&T_current, &T_previous})
+      {
+        shift->apply(*T, [&](const Point<dim> &x, unsigned int) { return far_field->value(x); });
+        T_owned = *T;
+        constraints_T.distribute(T_owned);
+        *T = T_owned;
+      }
+    T_new = T_current;
+  }
+
+  template <int dim>
   TrilinosWrappers::MPI::Vector TemperatureSolver<dim>::wall_residual() const
   {
     // the discrete form of int_wall (1/Pe) dT/dn phi_i (n outward)

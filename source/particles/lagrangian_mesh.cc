@@ -2,6 +2,8 @@
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_generator.h>
 
 #include <cmath>
@@ -40,7 +42,7 @@ namespace dlmfd
     }
 
     /// A 12-cell balanced ball per particle refined until its mean cell size
-    /// is at most element_size_h, flattened and merged into one mesh.
+    /// is nearest to element_size_h, flattened and merged into one mesh.
     void make_disk_mesh(Triangulation<2, 2> &tria, const std::vector<Particle> &particles,
                         const double element_size_h)
     {
@@ -50,11 +52,12 @@ namespace dlmfd
         {
           Triangulation<2> ball;
           GridGenerator::hyper_ball_balanced(ball, particles[p].center, particles[p].radius);
-          // refine until the mean cell size sqrt(area / cells) is at most
-          // element_size_h: a multiplier mesh coarser than the fluid mesh
-          // keeps the Uzawa iteration well conditioned
+          // refine to the mean cell size sqrt(area / cells) nearest to
+          // element_size_h (in ratio; a refinement halves it): a multiplier
+          // mesh coarser than the fluid mesh keeps the Uzawa iteration well
+          // conditioned, one as fine as the fluid mesh does not
           const double area = M_PI * particles[p].radius * particles[p].radius;
-          while (std::sqrt(area / ball.n_active_cells()) > element_size_h && ball.n_levels() < 12)
+          while (std::sqrt(area / ball.n_active_cells()) > std::sqrt(2.) * element_size_h && ball.n_levels() < 12)
             ball.refine_global(1);
           GridGenerator::flatten_triangulation(ball, disks[p]);
           for (const auto &cell : disks[p].active_cell_iterators())
@@ -87,13 +90,73 @@ namespace dlmfd
              Quadrature<dim>(QGauss<dim>(2));
 
     dof_particle.assign(dofs.n_dofs(), 0);
+    dof_component.assign(dofs.n_dofs(), 0);
     std::vector<types::global_dof_index> local(finite_element->n_dofs_per_cell());
     for (const auto &cell : dofs.active_cell_iterators())
       {
         cell->get_dof_indices(local);
-        for (const auto i : local)
-          dof_particle[i] = cell->material_id();
+        for (unsigned int k = 0; k < local.size(); ++k)
+          {
+            dof_particle[local[k]]  = cell->material_id();
+            dof_component[local[k]] = finite_element->system_to_component_index(k).first;
+          }
       }
+
+    // each vertex in its particle's frame (orientation 0)
+    vertex_particle.assign(tria.n_vertices(), 0);
+    vertex_offset.assign(tria.n_vertices(), Tensor<1, spacedim>());
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        {
+          const auto &P = particles[cell->material_id()];
+          const auto  r = cell->vertex(v) - P.center;
+          const double c = std::cos(P.orientation), s = std::sin(P.orientation);
+          vertex_particle[cell->vertex_index(v)] = cell->material_id();
+          vertex_offset[cell->vertex_index(v)]   = Tensor<1, spacedim>({c * r[0] + s * r[1], -s * r[0] + c * r[1]});
+        }
+    update_points();
+  }
+
+  template <int dim, int spacedim>
+  void LagrangianMesh<dim, spacedim>::move(const std::vector<Particle> &particles)
+  {
+    std::vector<bool> moved(tria.n_vertices(), false);
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        {
+          const unsigned int k = cell->vertex_index(v);
+          if (moved[k])
+            continue;
+          const auto  &P = particles[vertex_particle[k]];
+          const auto  &r = vertex_offset[k];
+          const double c = std::cos(P.orientation), s = std::sin(P.orientation);
+          cell->vertex(v) = P.center + Tensor<1, spacedim>({c * r[0] - s * r[1], s * r[0] + c * r[1]});
+          moved[k]        = true;
+        }
+    update_points();
+  }
+
+  template <int dim, int spacedim>
+  void LagrangianMesh<dim, spacedim>::update_points()
+  {
+    coupling_points.clear();
+    MappingQ1<dim, spacedim>  mapping;
+    FEValues<dim, spacedim>   values(mapping, *finite_element, rule,
+                                   update_values | update_quadrature_points | update_JxW_values);
+    std::vector<types::global_dof_index> local(finite_element->n_dofs_per_cell());
+    for (const auto &cell : dofs.active_cell_iterators())
+      {
+        values.reinit(cell);
+        cell->get_dof_indices(local);
+        for (unsigned int q = 0; q < rule.size(); ++q)
+          {
+            coupling_points.add_point(values.quadrature_point(q), values.JxW(q), cell->material_id());
+            for (unsigned int j = 0; j < local.size(); ++j)
+              if (const double psi = values.shape_value(j, q); psi != 0.)
+                coupling_points.add_shape(local[j], finite_element->system_to_component_index(j).first, psi);
+          }
+      }
+    coupling_points.close();
   }
 
   template class LagrangianMesh<1, 2>;

@@ -160,15 +160,17 @@ namespace dlmfd
           << flow_solver.pressure_null_space().size() << " pressure null vector(s) filtered"
           << std::endl;
     if (coupling)
-      pcout << "dlmfd: " << coupling->particles().size() << " particle(s): rigidity multiplier on "
-            << coupling->rigidity().mesh().triangulation().n_active_cells() << " disk cells ("
-            << coupling->rigidity().coupling().n_dofs() << " DoFs)"
-            << (coupling->surface_temperature() ?
-                  ", temperature multiplier on " +
-                    std::to_string(coupling->surface_temperature()->mesh().triangulation().n_active_cells()) +
-                    " surface elements" :
-                  std::string())
-            << std::endl;
+      {
+        const auto *disk = coupling->disk_mesh();
+        pcout << "dlmfd: " << coupling->particles().size() << " particle(s): rigidity multiplier on "
+              << (disk ? std::to_string(disk->triangulation().n_active_cells()) + " disk cells" :
+                         std::to_string(coupling->rigidity().coupling().n_dofs() / 2) + " collocation elements")
+              << " (" << coupling->rigidity().coupling().n_dofs() << " DoFs, "
+              << coupling->rigidity().coupling().n_points() << " points)";
+        if (const auto *thermal = coupling->surface_temperature())
+          pcout << ", temperature multiplier on " << thermal->coupling().n_dofs() << " surface nodes";
+        pcout << std::endl;
+      }
 
     std::vector<std::string> columns = {"time",           "step",           "kinetic_energy",
                                         "max_div_u",      "it_velocity",    "it_pressure",
@@ -192,8 +194,9 @@ namespace dlmfd
     if (coupling)
       particle_table = std::make_unique<CsvTable>(out.directory + "/particles.csv",
                                                   std::vector<std::string>{"time", "step", "particle", "x", "y",
-                                                                           "radius", "Fx", "Fy", "torque", "heat",
-                                                                           "Nu_mean"},
+                                                                           "orientation", "radius", "ux", "uy",
+                                                                           "omega", "Fx", "Fy", "torque", "heat",
+                                                                           "Nu_mean", "uzawa_it", "shifted"},
                                                   comm);
 
     const double dt      = parameters.time.time_step;
@@ -229,7 +232,7 @@ namespace dlmfd
         if (coupling)
           {
             TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
-            coupling->enforce_rigidity(dt, time);
+            coupling->enforce_rigidity(dt, time, temperature_solver.levels());
           }
 
         const double change_u = relative_change(flow_solver.new_velocity(), flow_solver.velocity(), scratch[0], scratch[1]);
@@ -242,6 +245,12 @@ namespace dlmfd
 
         flow_solver.advance();
         temperature_solver.advance();
+        if (coupling)
+          {
+            TimerOutput::Scope t(timers, "particle motion and point location");
+            coupling->move_particles(dt, time);
+            shift_channel_if_needed();
+          }
 
         const bool steady =
           parameters.time.steady_state_tolerance > 0 && steady_residual < parameters.time.steady_state_tolerance;
@@ -301,9 +310,31 @@ namespace dlmfd
       {
         const auto &P = coupling->particles()[p];
         particle_table->add_row({time, static_cast<double>(step), static_cast<double>(p), P.center[0], P.center[1],
-                                 P.radius, d[p].force[0], d[p].force[1], d[p].torque, d[p].heat,
-                                 d[p].heat / (2 * M_PI * P.radius)});
+                                 P.orientation, P.radius, P.velocity[0], P.velocity[1], P.angular_velocity,
+                                 d[p].force[0], d[p].force[1], d[p].torque, d[p].heat,
+                                 d[p].heat / (2 * M_PI * P.radius),
+                                 static_cast<double>(coupling->rigidity().last().iterations),
+                                 coupling->shifted_distance()});
       }
+  }
+
+  template <int dim>
+  void Simulation<dim>::shift_channel_if_needed()
+  {
+    // Section 4.2: the channel moves with the particle. One cell per step at
+    // most: move_particles() has made sure no particle moved more than that.
+    const double height = parameters.particles.channel_shift_height;
+    if (height <= 0.)
+      return;
+    double lowest = std::numeric_limits<double>::max();
+    for (const auto &P : coupling->particles())
+      lowest = std::min(lowest, P.center[1]);
+    if (lowest >= height)
+      return;
+    const double h = fluid_mesh.cell_size();
+    flow_solver.shift_up_one_cell();
+    temperature_solver.shift_up_one_cell();
+    coupling->shift_up(h);
   }
 
   template <int dim>

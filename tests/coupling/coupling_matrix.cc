@@ -33,7 +33,7 @@ namespace
              const UniformCellLocator<2> &locator, const double h, const double exact, const double discrete,
              const bool trapezoidal, MPI_Comm comm)
   {
-    CouplingOperator<lagdim> C(lag, fluid, constraints, locator, comm);
+    CouplingOperator         C(lag, fluid, constraints, locator, comm);
     const unsigned int       n_components = lag.fe().n_components();
     const double             sum          = C.sum_of_entries() / n_components;
     out << what << ": " << C.n_points() << " points, sum C_ij / components = discrete measure to 1e-12: "

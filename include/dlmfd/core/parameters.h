@@ -196,8 +196,14 @@ namespace dlmfd
   {
     enum class Motion
     {
-      fixed,     // U = omega = 0
-      prescribed // U, omega as given, constant
+      fixed,      // U = omega = 0
+      prescribed, // U, omega as given, constant
+      free        // U, omega from the particle equations (52)
+    };
+    enum class RigidityMultiplier
+    {
+      disk_mesh,           // Q1 multiplier on a quadrilateral disk mesh
+      collocation_elements // the paper's Fig. 2: constant on small circular elements
     };
     enum class ThermalCondition
     {
@@ -216,6 +222,13 @@ namespace dlmfd
     MultiplierQuadrature  quadrature           = MultiplierQuadrature::trapezoidal;
     double                surface_element_size = 1.25; // in fluid cell sizes
     double                disk_element_size    = 2.;  // in fluid cell sizes
+    RigidityMultiplier    rigidity_multiplier  = RigidityMultiplier::disk_mesh;
+    double                collocation_element_radius  = 1.1; // in fluid cell sizes
+    double                collocation_ring_spacing    = 2.;  // in fluid cell sizes
+    unsigned int          collocation_boundary_points = 4;  // N of Fig. 2
+    double                density_ratio           = 1.; // rho_r (35)
+    double                thermal_expansion_ratio = 0.; // beta_r (36)
+    double                channel_shift_height    = 0.; // Section 4.2; 0: off
     double                uzawa_tolerance      = 1e-8;
     unsigned int          uzawa_max_iterations = 200;
 

@@ -1,5 +1,6 @@
-// The coupling matrix of a Lagrangian mesh with a fluid field, assembled
-// through the Lagrangian quadrature points x_q (weights w_q):
+// The coupling matrix of a multiplier discretisation (a Lagrangian mesh or
+// the collocation elements) with a fluid field, assembled through its
+// coupling points x_q (weights w_q):
 //
 //   C_ij = sum_q phi_i(x_q) psi_j(x_q) w_q,
 //
@@ -12,7 +13,7 @@
 
 #include <dlmfd/fe/fluid_field.h>
 #include <dlmfd/fe/uniform_cell_locator.h>
-#include <dlmfd/particles/lagrangian_mesh.h>
+#include <dlmfd/particles/multiplier_support.h>
 
 #include <deal.II/lac/vector.h>
 
@@ -20,11 +21,12 @@
 
 namespace dlmfd
 {
-  template <int lagdim>
   class CouplingOperator
   {
   public:
-    CouplingOperator(const LagrangianMesh<lagdim, 2> &lagrangian, const DoFHandler<2> &fluid_dofs,
+    /// Locates the current points of @p multiplier; build a new operator
+    /// after the particles have moved.
+    CouplingOperator(const MultiplierSupport &multiplier, const DoFHandler<2> &fluid_dofs,
                      const AffineConstraints<double> &fluid_constraints, const UniformCellLocator<2> &locator,
                      MPI_Comm comm);
 
@@ -65,7 +67,7 @@ namespace dlmfd
     const std::vector<Entry> &condensed_entries() const { return condensed; }
 
   private:
-    const LagrangianMesh<lagdim, 2> &lagrangian;
+    const MultiplierSupport         &multiplier;
     MPI_Comm                         comm;
     std::vector<Entry>               plain, condensed, per_point;
     std::vector<types::global_dof_index> spread_rows;   // fluid rows of the condensed entries

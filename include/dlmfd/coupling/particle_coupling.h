@@ -1,16 +1,21 @@
-// Particles held fixed (or moving as prescribed, with their meshes fixed in
-// this version) in the FE fluid: the rigidity multiplier on each particle's
-// disk mesh, (51)+(53) with U, omega given, and, for a fixed surface
-// temperature, the temperature multiplier on its surface mesh, (60)-(62).
-// Also the per-particle diagnostics: hydrodynamic force F = -int_P lambda and
-// torque of a fixed particle, and the heat the particle gives to the fluid,
+// The particles in the FE fluid: their rigidity multiplier (on the disk
+// mesh or the paper's collocation elements), the particle sub-problem
+// (51)-(53) for particles that are held fixed, move as prescribed or move
+// freely, and, for a fixed surface temperature, the temperature multiplier on
+// the surface mesh, (60)-(62). The particles' state (centre, orientation,
+// velocities) lives here and is advanced by move_particles(); the multiplier
+// points follow the particles and are re-located after every move.
+// Diagnostics per particle: the hydrodynamic force F^H = -int_P lambda +
+// (M/rho_r) dU/dt and torque, and the heat the particle gives to the fluid,
 // Pe int lambda_T (in units of k_f (T_m - T_0)).
 #pragma once
 
 #include <dlmfd/coupling/multiplier_constraint.h>
+#include <dlmfd/fe/field_levels.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/temperature_solver.h>
 #include <dlmfd/fe/uniform_cell_locator.h>
+#include <dlmfd/particles/collocation_elements.h>
 #include <dlmfd/particles/lagrangian_mesh.h>
 #include <dlmfd/particles/particle.h>
 
@@ -33,35 +38,66 @@ namespace dlmfd
     void enforce_surface_temperature(double dt, double time);
     /// int_P lambda^n . v on the viscous right-hand side of (49).
     void add_velocity_force(TrilinosWrappers::MPI::Vector &f) const;
-    /// (51)+(53): u^{n+1} from u* with u = U + omega x r in the particles.
-    void enforce_rigidity(double dt, double time);
+    /// (51)-(53): u^{n+1} from u* with u = U + omega x r in the particles,
+    /// and U^{n+1}, omega^{n+1} of the free particles (52), whose buoyancy
+    /// uses the temperature levels n and n-1.
+    void enforce_rigidity(double dt, double time, const FieldLevels<2> &temperature);
+    /// X^{n+1} = X^n + dt (U^n + U^{n+1})/2 (and the orientation alike);
+    /// re-locates the multiplier points. Throws RunError if a particle
+    /// moved more than one cell, left the box or overlaps another one.
+    void move_particles(double dt, double time);
+    /// Moves every particle up by @p distance (the channel shift of Section 4.2).
+    void shift_up(double distance);
 
     struct Diagnostics
     {
-      Tensor<1, 2> force;   // -int_P lambda
+      Tensor<1, 2> force;   // F^H = -int_P lambda + S_p dU/dt
       double       torque = 0.;
       double       heat   = 0.; // Pe int_dP lambda_T: heat to the fluid per unit time
     };
     std::vector<Diagnostics> diagnostics() const;
 
-    const std::vector<Particle>           &particles() const { return state; }
-    const MultiplierConstraint<2>         &rigidity() const { return *rigid; }
-    const MultiplierConstraint<1>         *surface_temperature() const { return thermal.get(); }
+    const std::vector<Particle>  &particles() const { return state; }
+    const MultiplierConstraint   &rigidity() const { return *rigid; }
+    const MultiplierConstraint   *surface_temperature() const { return thermal.get(); }
+    const LagrangianMesh<2, 2>   *disk_mesh() const { return disk.get(); }
+    /// Total distance the particles and fields were shifted up so far.
+    double shifted_distance() const { return shifted; }
 
     /// VTU of the disk meshes (lambda) and surface meshes (lambda_T), rank 0.
     void write_meshes(const std::string &directory, unsigned int step, double time);
 
   private:
+    /// Moves the multiplier points with the particles and re-locates them.
+    void update_positions();
+    /// The targets and rigid-body modes of the current positions.
+    void update_geometry();
+    bool free_motion() const { return parameters.particles.motion == ParticleParameters::Motion::free; }
+
     const Parameters     &parameters;
+    const FluidMesh<2>   &mesh;
     std::vector<Particle> state;
     UniformCellLocator<2> locator;
 
-    LagrangianMesh<2, 2>                     disk;
-    std::unique_ptr<MultiplierConstraint<2>> rigid;
-    std::unique_ptr<LagrangianMesh<1, 2>>    surface;
-    std::unique_ptr<MultiplierConstraint<1>> thermal;
+    std::unique_ptr<LagrangianMesh<2, 2>> disk;        // rigidity multiplier on the disk mesh, or
+    std::unique_ptr<CollocationElements>  collocation; // on the collocation elements
+    std::unique_ptr<MultiplierConstraint> rigid;
+    std::unique_ptr<LagrangianMesh<1, 2>> surface;
+    std::unique_ptr<MultiplierConstraint> thermal;
+    // the buoyancy of a free particle, (52): int_P T over a scalar disk mesh
+    std::unique_ptr<LagrangianMesh<2, 2>> temperature_disk;
+    std::unique_ptr<CouplingOperator>     temperature_sampling;
+    const DoFHandler<2>                  *temperature_dofs;
+    const AffineConstraints<double>      *temperature_constraints;
 
-    Vector<double> rigid_target, temperature_target, torque_weights;
+    Vector<double>              rigid_target, temperature_target, torque_weights;
+    std::vector<Vector<double>> rigid_modes; // per particle: U_x, U_y, omega
+    std::vector<Tensor<1, 2>>   old_velocity;
+    std::vector<double>         old_angular_velocity;
+    std::vector<Tensor<1, 2>>   acceleration;
+    std::vector<double>         angular_acceleration;
+    double                      shifted = 0.;
+
     std::vector<std::pair<double, std::string>> disk_series, surface_series;
     MPI_Comm                                    comm;
   };

@@ -16,6 +16,7 @@
 #include <dlmfd/fe/fluid_field.h>
 #include <dlmfd/fe/fluid_mesh.h>
 #include <dlmfd/fe/linear_solve.h>
+#include <dlmfd/fe/cell_shift.h>
 #include <dlmfd/fe/field_levels.h>
 
 #include <deal.II/base/function_parser.h>
@@ -60,6 +61,9 @@ namespace dlmfd
 
     /// Makes the last computed solution the current time level.
     void advance();
+    /// Shifts the levels n and n-1 up by one cell (Section 4.2); the bottom
+    /// row takes the initial condition as the far field.
+    void shift_up_one_cell();
 
     const DoFHandler<dim> &velocity_dof_handler() const { return dof_u; }
     const DoFHandler<dim> &pressure_dof_handler() const { return dof_p; }
@@ -136,6 +140,7 @@ namespace dlmfd
     // Local matrices of the (uniform) mesh's square cell
     FullMatrix<double> local_mass, local_stiffness, local_viscous, local_gradient;
 
+    std::unique_ptr<CellShift<dim>> velocity_shift, pressure_shift;
     unsigned int velocity_iterations = 0;
     unsigned int pressure_iterations = 0;
   };

@@ -14,6 +14,7 @@
 #include <dlmfd/fe/fluid_field.h>
 #include <dlmfd/fe/fluid_mesh.h>
 #include <dlmfd/fe/linear_solve.h>
+#include <dlmfd/fe/cell_shift.h>
 #include <dlmfd/fe/field_levels.h>
 
 #include <deal.II/base/function_parser.h>
@@ -48,7 +49,11 @@ namespace dlmfd
     /// The temperature as a field a multiplier constraint acts on (61).
     FluidField<dim> multiplier_field();
     TrilinosWrappers::MPI::Vector make_force_vector() const;
+    /// Makes the last computed solution the current time level.
     void advance();
+    /// Shifts the levels n and n-1 up by one cell (Section 4.2); the bottom
+    /// row takes the initial condition as the far field.
+    void shift_up_one_cell();
 
     const DoFHandler<dim> &dof_handler() const { return dof_T; }
     FieldLevels<dim>       levels() const { return {&dof_T, &T_current, &T_previous}; }
@@ -101,6 +106,7 @@ namespace dlmfd
     std::array<std::vector<std::pair<types::global_dof_index, double>>, n_sides> wall_dofs;
 
     std::unique_ptr<FunctionParser<dim>> heat_source;
+    std::unique_ptr<CellShift<dim>>      shift;
     unsigned int                         iterations = 0;
   };
 } // namespace dlmfd

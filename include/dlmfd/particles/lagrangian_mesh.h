@@ -1,12 +1,15 @@
 // The Lagrangian FE meshes attached to the particles: the surface mesh
 // (dim = 1, a polygon of N segments with vertices on the circle) that carries
 // the temperature boundary multiplier of (47)-(48), and the disk mesh
-// (dim = 2, a refined 5-cell ball) that carries the rigidity multiplier of
-// (33)-(34). All particles share one Triangulation; a cell's material id is
-// the index of its particle. Every rank holds the whole mesh.
+// (dim = 2, a refined 12-cell balanced ball) that carries the rigidity
+// multiplier of (33)-(34). All particles share one Triangulation; a cell's
+// material id is the index of its particle. Every rank holds the whole mesh.
+// The mesh follows its particles rigidly: move() places every vertex at
+// centre + R(orientation) (its position in the particle frame).
 #pragma once
 
 #include <dlmfd/core/parameters.h>
+#include <dlmfd/particles/multiplier_support.h>
 #include <dlmfd/particles/particle.h>
 
 #include <deal.II/base/quadrature.h>
@@ -19,7 +22,7 @@
 namespace dlmfd
 {
   template <int dim, int spacedim = 2>
-  class LagrangianMesh
+  class LagrangianMesh : public MultiplierSupport
   {
   public:
     /// Builds the mesh of every particle for fluid cell size @p h, with
@@ -27,21 +30,32 @@ namespace dlmfd
     LagrangianMesh(const std::vector<Particle> &particles, const ParticleParameters &parameters, double h,
                    unsigned int n_components);
 
+    void                  move(const std::vector<Particle> &particles) override;
+    const CouplingPoints &points() const override { return coupling_points; }
+    unsigned int          n_dofs() const override { return dofs.n_dofs(); }
+    unsigned int          n_components() const override { return finite_element->n_components(); }
+    unsigned int particle_of_dof(types::global_dof_index i) const override { return dof_particle[i]; }
+    unsigned int component_of_dof(types::global_dof_index i) const override { return dof_component[i]; }
+
     const Triangulation<dim, spacedim> &triangulation() const { return tria; }
     const DoFHandler<dim, spacedim>    &dof_handler() const { return dofs; }
     const FiniteElement<dim, spacedim> &fe() const { return *finite_element; }
     /// The coupling rule on each Lagrangian cell (trapezoidal or Gauss).
     const Quadrature<dim> &quadrature() const { return rule; }
     unsigned int           n_particles() const { return n_particle; }
-    /// The particle a DoF belongs to.
-    unsigned int particle_of_dof(types::global_dof_index i) const { return dof_particle[i]; }
 
   private:
-    Triangulation<dim, spacedim>                    tria;
-    std::unique_ptr<FESystem<dim, spacedim>>        finite_element;
-    DoFHandler<dim, spacedim>                       dofs;
-    Quadrature<dim>                                 rule;
-    unsigned int                                    n_particle;
-    std::vector<unsigned int>                       dof_particle;
+    /// The quadrature points, weights and shape values of the current placement.
+    void update_points();
+
+    Triangulation<dim, spacedim>             tria;
+    std::unique_ptr<FESystem<dim, spacedim>> finite_element;
+    DoFHandler<dim, spacedim>                dofs;
+    Quadrature<dim>                          rule;
+    unsigned int                             n_particle;
+    std::vector<unsigned int>                dof_particle, dof_component;
+    std::vector<unsigned int>                vertex_particle; // by vertex index
+    std::vector<Tensor<1, spacedim>>         vertex_offset;   // in the particle frame
+    CouplingPoints                           coupling_points;
   };
 } // namespace dlmfd

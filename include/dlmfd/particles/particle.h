@@ -7,6 +7,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ namespace dlmfd
     explicit Particle(const ParticleDescription &d)
       : ParticleDescription(d)
     {}
+
+    double area() const { return M_PI * radius * radius; }
+    /// Moment of inertia per unit density about the centre (disk: area a^2 / 2).
+    double moment_of_inertia() const { return 0.5 * area() * radius * radius; }
 
     /// Rigid-body velocity U + omega x r at the point x.
     Tensor<1, 2> rigid_velocity(const Point<2> &x) const

@@ -53,6 +53,7 @@ namespace dlmfd
     std::vector<double> statistics_row(unsigned int step, double time, double steady_residual) const;
     void                write_particle_rows(unsigned int step, double time);
     void                write_wall_nusselt() const;
+    void                shift_channel_if_needed();
     void                print_progress(unsigned int step, double time) const;
 
     Parameters        parameters;

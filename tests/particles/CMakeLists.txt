@@ -1,0 +1,2 @@
+include_directories(${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/tests)
+deal_ii_pickup_tests(particles)
