@@ -37,6 +37,14 @@ dlmfd_cli_error_test(overlapping_particles "overlapping_particles.prm|particle 1
 dlmfd_cli_error_test(short_particle "short_particle.prm|particles/particles|3 to 7 numbers" ${_dir}/short_particle.prm)
 dlmfd_cli_error_test(missing_particle_file "particles/particle file|no_such_particles.txt" ${_dir}/missing_particle_file.prm)
 
+# moving particles: one driven into the bottom wall, one that a too large time step lets jump cells
+dlmfd_cli_error_test(particle_leaves_box "particle 0|left the box|at t = " --set "geometry/cells per unit length=8"
+  --set "particles/particles=2, 0.65, 0.5, 0, -1" --set "particles/motion=prescribed" --set "time/end time=3"
+  --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/leaves_box" ${_dir}/../../prm/settling_stokes.prm)
+dlmfd_cli_error_test(particle_too_fast "particle 0 moved|one cell|reduce the time step" --set "geometry/cells per unit length=8"
+  --set "physics/Froude number=1e5" --set "time/end time=1"
+  --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/too_fast" ${_dir}/../../prm/settling_stokes.prm)
+
 # a run with particles writes the fluid and the Lagrangian-mesh series and its tables
 add_test(NAME cli.particle_output
   COMMAND bash -c "rm -rf out && $<TARGET_FILE:dlmfd> --set 'geometry/cells per unit length=16' --set 'time/time step=4e-5' --set 'time/end time=0.0004' --set 'time/output interval=5' --set 'output/output directory=out' ${_dir}/../../prm/eccentric_cylinder.prm > /dev/null && for f in fluid.pvd fluid_000010.pvtu particle_disks.pvd particle_disks_000010.vtu particle_surfaces.pvd particle_surfaces_000010.vtu particles.csv statistics.csv wall_nusselt.csv timing.csv; do test -s out/$f || { echo missing out/$f; exit 1; }; done && grep -q 'particle_surfaces_000010.vtu' out/particle_surfaces.pvd && test $(wc -l < out/particles.csv) -eq 3"

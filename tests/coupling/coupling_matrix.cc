@@ -7,6 +7,7 @@
 //   perimeter of the surface polygon, for both rules; both within O(h^2) of
 //   pi a^2 and 2 pi a.
 #include <dlmfd/coupling/coupling_operator.h>
+#include <dlmfd/particles/lagrangian_mesh.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/temperature_solver.h>
 
