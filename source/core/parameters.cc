@@ -47,6 +47,19 @@ namespace dlmfd
     return static_cast<unsigned int>(std::lround(height * cells_per_unit_length));
   }
 
+  bool GeometryParameters::contains_disk(const Point<2> &c, const double r) const
+  {
+    return c[1] - r > 0 && c[1] + r < height && (periodic_in_x || (c[0] - r > 0 && c[0] + r < length));
+  }
+
+  Tensor<1, 2> GeometryParameters::separation(const Point<2> &a, const Point<2> &b) const
+  {
+    Tensor<1, 2> d = b - a;
+    if (periodic_in_x)
+      d[0] -= length * std::round(d[0] / length);
+    return d;
+  }
+
   void GeometryParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("geometry");
@@ -458,19 +471,14 @@ namespace dlmfd
                           std::to_string(p.center[1]) + ")";
         if (p.radius <= 0)
           throw InputError(where + name + " has radius " + std::to_string(p.radius) + " (must be positive)");
-        const bool inside_y = p.center[1] - p.radius > 0 && p.center[1] + p.radius < geometry.height;
-        const bool inside_x = geometry.periodic_in_x ?
-                                (p.center[0] >= 0 && p.center[0] < geometry.length) :
-                                (p.center[0] - p.radius > 0 && p.center[0] + p.radius < geometry.length);
-        if (!inside_x || !inside_y)
+        if (!geometry.contains_disk(p.center, p.radius) ||
+            (geometry.periodic_in_x && (p.center[0] < 0 || p.center[0] >= geometry.length)))
           throw InputError(where + name + " with radius " + std::to_string(p.radius) +
                            " is not inside the box [0, " + std::to_string(geometry.length) + "] x [0, " +
                            std::to_string(geometry.height) + "]");
         for (unsigned int j = 0; j < i; ++j)
           {
-            Tensor<1, 2> d = p.center - particles[j].center;
-            if (geometry.periodic_in_x)
-              d[0] -= geometry.length * std::round(d[0] / geometry.length);
+            const Tensor<1, 2> d = geometry.separation(particles[j].center, p.center);
             if (d.norm() < p.radius + particles[j].radius)
               throw InputError(where + name + " overlaps particle " + std::to_string(j) +
                                " (centre distance " + std::to_string(d.norm()) + " < sum of radii " +

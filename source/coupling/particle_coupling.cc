@@ -217,10 +217,7 @@ namespace dlmfd
         P.orientation += dt * w;
         if (geometry.periodic_in_x)
           P.center[0] -= geometry.length * std::floor(P.center[0] / geometry.length);
-        const bool inside = P.center[1] - P.radius > 0 && P.center[1] + P.radius < geometry.height &&
-                            (geometry.periodic_in_x ||
-                             (P.center[0] - P.radius > 0 && P.center[0] + P.radius < geometry.length));
-        if (!inside)
+        if (!geometry.contains_disk(P.center, P.radius))
           {
             std::snprintf(m, sizeof(m),
                           "particle %u (radius %.3g) left the box [0, %g] x [0, %g] at t = %.6g: centre (%.6g, %.6g)",
@@ -231,9 +228,7 @@ namespace dlmfd
     for (unsigned int p = 0; p < state.size(); ++p)
       for (unsigned int q = 0; q < p; ++q)
         {
-          Tensor<1, 2> d = state[p].center - state[q].center;
-          if (geometry.periodic_in_x)
-            d[0] -= geometry.length * std::round(d[0] / geometry.length);
+          const Tensor<1, 2> d = geometry.separation(state[q].center, state[p].center);
           if (d.norm() < state[p].radius + state[q].radius)
             {
               char m[256];

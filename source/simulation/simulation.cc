@@ -195,7 +195,7 @@ namespace dlmfd
       particle_table = std::make_unique<CsvTable>(out.directory + "/particles.csv",
                                                   std::vector<std::string>{"time", "step", "particle", "x", "y",
                                                                            "orientation", "radius", "ux", "uy",
-                                                                           "omega", "Fx", "Fy", "torque", "heat",
+                                                                           "omega", "Fx", "Fy", "torque", "temperature", "heat",
                                                                            "Nu_mean", "uzawa_it", "shifted"},
                                                   comm);
 
@@ -311,7 +311,7 @@ namespace dlmfd
         const auto &P = coupling->particles()[p];
         particle_table->add_row({time, static_cast<double>(step), static_cast<double>(p), P.center[0], P.center[1],
                                  P.orientation, P.radius, P.velocity[0], P.velocity[1], P.angular_velocity,
-                                 d[p].force[0], d[p].force[1], d[p].torque, d[p].heat,
+                                 d[p].force[0], d[p].force[1], d[p].torque, P.surface_temperature, d[p].heat,
                                  d[p].heat / (2 * M_PI * P.radius),
                                  static_cast<double>(coupling->rigidity().last().iterations),
                                  coupling->shifted_distance()});

@@ -39,6 +39,10 @@ namespace dlmfd
     unsigned int n_cells_x() const;
     unsigned int n_cells_y() const;
     double       cell_size() const { return 1. / cells_per_unit_length; }
+    /// Whether the disk (c, r) lies strictly inside the box (in y only if periodic in x).
+    bool contains_disk(const Point<2> &c, double r) const;
+    /// b - a, the shortest way round if periodic in x.
+    Tensor<1, 2> separation(const Point<2> &a, const Point<2> &b) const;
 
     static void declare_parameters(ParameterHandler &prm);
     void        parse_parameters(ParameterHandler &prm);
