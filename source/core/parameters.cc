@@ -112,6 +112,8 @@ namespace dlmfd
     grashof           = prm.get_double("Grashof number");
     froude            = prm.get_double("Froude number");
     gravity_direction = parse_vector(prm.get("gravity direction"), "physics/gravity direction");
+    if (gravity_direction.norm() > 0.) // stored as the unit vector g/|g| (the zero vector fails the check)
+      gravity_direction /= gravity_direction.norm();
     prm.leave_subsection();
   }
 

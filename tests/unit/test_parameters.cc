@@ -78,6 +78,30 @@ TEST(Parameters, ReadsFileAndDefaults)
   EXPECT_EQ(p.fe.quadrature, FiniteElementParameters::Quadrature::gauss);
 }
 
+TEST(Parameters, GravityDirectionIsAUnitVector)
+{
+  ParameterHandler prm;
+  const Parameters p = read_parameters(prm, write_file("gravity.prm", cavity), {"physics/gravity direction=0, -9.81"});
+  EXPECT_NEAR(p.physics.gravity_direction[0], 0., 1e-15);
+  EXPECT_NEAR(p.physics.gravity_direction[1], -1., 1e-15);
+  EXPECT_NE(input_error(write_file("gravity0.prm", cavity), {"physics/gravity direction=0, 0"}).find("gravity direction"),
+            std::string::npos);
+}
+
+TEST(Parameters, GeometryContainsDiskAndSeparation)
+{
+  GeometryParameters g;
+  g.length = 2;
+  g.height = 1;
+  EXPECT_TRUE(g.contains_disk(Point<2>(1, 0.5), 0.4));
+  EXPECT_FALSE(g.contains_disk(Point<2>(0.3, 0.5), 0.4));
+  EXPECT_FALSE(g.contains_disk(Point<2>(1, 0.5), 0.5)); // touching is outside
+  EXPECT_NEAR(g.separation(Point<2>(0.1, 0), Point<2>(1.9, 0))[0], 1.8, 1e-15);
+  g.periodic_in_x = true;
+  EXPECT_TRUE(g.contains_disk(Point<2>(0.1, 0.5), 0.4)); // wraps in x
+  EXPECT_NEAR(g.separation(Point<2>(0.1, 0), Point<2>(1.9, 0))[0], -0.2, 1e-15);
+}
+
 TEST(Parameters, OverridesApplyInOrder)
 {
   ParameterHandler prm;

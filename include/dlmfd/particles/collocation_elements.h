@@ -34,10 +34,6 @@ namespace dlmfd
     unsigned int particle_of_dof(types::global_dof_index j) const override { return element_particle[j / 2]; }
     unsigned int component_of_dof(types::global_dof_index j) const override { return j % 2; }
 
-    unsigned int n_elements() const { return element_particle.size(); }
-    /// Radius of the elements of particle p.
-    double element_radius(unsigned int p) const { return radius[p]; }
-
   private:
     unsigned int              n_boundary_points;
     std::vector<unsigned int> element_particle;
