@@ -1,2 +1,3 @@
 include_directories(${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/tests)
 deal_ii_pickup_tests(particles)
+dlmfd_reserve_mpi_processors()
