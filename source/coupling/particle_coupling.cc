@@ -158,7 +158,7 @@ namespace dlmfd
       }
 
     RigidBodyModes bodies;
-    bodies.modes = rigid_modes;
+    bodies.modes.swap(rigid_modes); // lent for the solve, no copy in the time loop
     bodies.mass_over_dt.reinit(3 * state.size());
     bodies.rhs.reinit(3 * state.size());
     const auto &lambda = rigid->multiplier();
@@ -176,10 +176,11 @@ namespace dlmfd
           {
             const unsigned int i = 3 * p + k;
             bodies.mass_over_dt(i) = K[k] / dt;
-            bodies.rhs(i)          = F[k] - (rigid_modes[i] * lambda) + K[k] * V[k] / dt;
+            bodies.rhs(i)          = F[k] - (bodies.modes[i] * lambda) + K[k] * V[k] / dt;
           }
       }
     rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
+    rigid_modes.swap(bodies.modes);
     for (unsigned int p = 0; p < state.size(); ++p)
       {
         auto &P                 = state[p];
