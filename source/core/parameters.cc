@@ -5,6 +5,7 @@
 #include <deal.II/base/patterns.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -389,8 +390,27 @@ namespace dlmfd
                       "The infinite channel of Section 4.2: when a particle centre falls below this "
                       "height above the bottom, all fields and particles are shifted up one cell. 0: off.");
     prm.declare_entry("temperature condition", "none",
-                      Patterns::Selection("none|fixed surface temperature"),
-                      "none, or the surface temperature T_b enforced by a boundary multiplier, (47)-(48).");
+                      Patterns::Selection("none|fixed surface temperature|solid temperature"),
+                      "none; fixed surface temperature: T_b enforced by a boundary multiplier, "
+                      "(47)-(48); solid temperature: the particle's own temperature T_s on its disk "
+                      "mesh, coupled to the fluid by a distributed multiplier, (40)-(42).");
+    prm.declare_entry("solid temperature scheme", "coupled", Patterns::Selection("coupled|simple"),
+                      "coupled: (63)-(65), the multiplier implicit, by Uzawa CG (needs "
+                      "rho_r c_pr > 1 and k_r >= 1); simple: (66)-(67), the multiplier explicit "
+                      "(stable only for small rho_r c_pr - 1: checked at the start).");
+    prm.declare_entry("conductivity ratio", "1", Patterns::Double(0.), "k_r = k_s / k_f.");
+    prm.declare_entry("heat capacity ratio", "1", Patterns::Double(0.), "c_pr = c_ps / c_pf.");
+    prm.declare_entry("solid heat source", "0", Patterns::Double(),
+                      "Q_s of (41): heat generated per unit volume in the particles (dimensionless).");
+    prm.declare_entry("solid element size", "2", Patterns::Double(0.1, 100.),
+                      "Mean cell size of the disk mesh carrying T_s and lambda_T, in fluid cell "
+                      "sizes h (the rule of 'disk element size'). Larger than h keeps the Uzawa "
+                      "iteration well conditioned.");
+    prm.declare_entry("solid multiplier quadrature", "trapezoidal", Patterns::Selection("trapezoidal|gauss"),
+                      "Rule on the solid mesh for the lambda_T terms of (63)-(67): trapezoidal (the "
+                      "paper's collocation-point-like scheme: T_s = T_f at the mesh nodes) or gauss "
+                      "(T_s = T_f in the L2 sense; stabler for the simple scheme, whose explicit "
+                      "multiplier the trapezoidal rule concentrates on single fluid nodes).");
     prm.declare_entry("multiplier quadrature", "trapezoidal", Patterns::Selection("trapezoidal|gauss"),
                       "Rule on the Lagrangian meshes for the coupling integrals: trapezoidal (the "
                       "mesh vertices: the paper's collocation-point-like scheme) or gauss.");
@@ -452,8 +472,18 @@ namespace dlmfd
     collocation_boundary_points = prm.get_integer("collocation boundary points");
     collocation_ring_spacing    = prm.get_double("collocation ring spacing");
     channel_shift_height        = prm.get_double("channel shift height");
-    thermal = prm.get("temperature condition") == "none" ? ThermalCondition::none :
-                                                            ThermalCondition::fixed_surface_temperature;
+    thermal = prm.get("temperature condition") == "none"                      ? ThermalCondition::none :
+              prm.get("temperature condition") == "fixed surface temperature" ?
+                                                                                ThermalCondition::fixed_surface_temperature :
+                                                                                ThermalCondition::solid_temperature;
+    solid_scheme = prm.get("solid temperature scheme") == "coupled" ? SolidTemperatureScheme::coupled :
+                                                                      SolidTemperatureScheme::simple;
+    conductivity_ratio  = prm.get_double("conductivity ratio");
+    heat_capacity_ratio = prm.get_double("heat capacity ratio");
+    solid_heat_source   = prm.get_double("solid heat source");
+    solid_element_size  = prm.get_double("solid element size");
+    solid_quadrature    = prm.get("solid multiplier quadrature") == "trapezoidal" ? MultiplierQuadrature::trapezoidal :
+                                                                                    MultiplierQuadrature::gauss;
     quadrature = prm.get("multiplier quadrature") == "trapezoidal" ? MultiplierQuadrature::trapezoidal :
                                                                      MultiplierQuadrature::gauss;
     surface_element_size = prm.get_double("surface element size");
@@ -559,6 +589,19 @@ namespace dlmfd
       fail({"particles"}, "channel shift height", "needs moving particles (motion = free or prescribed)");
     if (particles.channel_shift_height >= geometry.height)
       fail({"particles"}, "channel shift height", "must be below the top of the box");
+    if (particles.thermal == ParticleParameters::ThermalCondition::solid_temperature &&
+        particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled &&
+        !(particles.excess_heat_capacity() > 0. && particles.excess_conductivity() >= 0.))
+      {
+        // (64) must be positive definite for the Uzawa CG on the multiplier
+        // (the paper, Section 3.2.2: no convergence for (rho_r c_pr - 1)(k_r - 1) < 0)
+        char m[320];
+        std::snprintf(m, sizeof(m),
+                      "the coupled scheme needs rho_r c_pr - 1 > 0 and k_r - 1 >= 0 (here %g and %g): "
+                      "its Uzawa iteration does not converge otherwise; use solid temperature scheme = simple",
+                      particles.excess_heat_capacity(), particles.excess_conductivity());
+        fail({"particles"}, "solid temperature scheme", m);
+      }
     particles.check(geometry, file);
   }
 

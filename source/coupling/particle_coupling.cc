@@ -52,10 +52,13 @@ namespace dlmfd
         thermal = std::make_unique<MultiplierConstraint>("surface temperature", *surface,
                                                          temperature.multiplier_field(), locator, pp, comm);
       }
+    if (pp.thermal == ParticleParameters::ThermalCondition::solid_temperature)
+      solid = std::make_unique<SolidTemperature>(state, parameters, mesh.cell_size(), temperature, locator, comm);
     const auto tfield       = temperature.multiplier_field();
     temperature_dofs        = tfield.dof_handler;
     temperature_constraints = tfield.constraints;
-    if (free_motion() && parameters.physics.grashof != 0.)
+    // the buoyancy integral of (52) from the fluid temperature, unless the solid carries its own
+    if (free_motion() && parameters.physics.grashof != 0. && !solid)
       temperature_disk = std::make_unique<LagrangianMesh<2, 2>>(state, pp, mesh.cell_size(), 1);
 
     for (const auto &P : state)
@@ -138,7 +141,15 @@ namespace dlmfd
 
     // int_P T and int_P T g.(e_z x r) at 3/2 T^n - 1/2 T^{n-1}, from the scalar disk mesh
     std::vector<double> T_integral(state.size(), 0.), T_moment(state.size(), 0.);
-    if (temperature_sampling && beta != 0.)
+    if (solid && beta != 0.)
+      {
+        T_integral = solid->extrapolated_integral([](const Point<2> &, unsigned int) { return 1.; });
+        T_moment   = solid->extrapolated_integral([&](const Point<2> &x, const unsigned int p) {
+          const Tensor<1, 2> r = x - state[p].center;
+          return -g_hat[0] * r[1] + g_hat[1] * r[0];
+        });
+      }
+    else if (temperature_sampling && beta != 0.)
       {
         Vector<double> s_now, s_old;
         temperature_sampling->sample(*temperature.current, s_now);
@@ -265,6 +276,8 @@ namespace dlmfd
       }
     if (temperature_disk)
       temperature_disk->move(state);
+    if (solid)
+      solid->move(state);
     update_geometry();
   }
 
@@ -286,12 +299,25 @@ namespace dlmfd
         d[p].force += state[p].area() * acceleration[p];
         d[p].torque += state[p].moment_of_inertia() * angular_acceleration[p];
       }
+    for (unsigned int p = 0; p < state.size(); ++p)
+      d[p].temperature = state[p].surface_temperature;
     if (thermal)
       {
+        // Pe int_dP lambda_T
         const auto &lt = thermal->multiplier();
         const auto &mt = thermal->coupling().lumped_mass();
         for (unsigned int j = 0; j < lt.size(); ++j)
           d[surface->particle_of_dof(j)].heat += parameters.physics.peclet * lt(j) * mt(j);
+      }
+    if (solid)
+      {
+        const auto heat = solid->heat_to_fluid();
+        const auto mean = solid->mean_temperature();
+        for (unsigned int p = 0; p < state.size(); ++p)
+          {
+            d[p].heat        = heat[p];
+            d[p].temperature = mean[p];
+          }
       }
     return d;
   }
@@ -343,6 +369,16 @@ namespace dlmfd
         write_lagrangian_vtu(out, surface->triangulation(), directory,
                              std::string("particle_surfaces_") + number + ".vtu", "particle_surfaces.pvd", time,
                              surface_series);
+      }
+    if (solid)
+      {
+        DataOut<2> out;
+        out.attach_dof_handler(solid->mesh().dof_handler());
+        out.add_data_vector(solid->temperature(), "T_s");
+        out.add_data_vector(solid->multiplier(), "lambda_T");
+        write_lagrangian_vtu(out, solid->mesh().triangulation(), directory,
+                             std::string("particle_solids_") + number + ".vtu", "particle_solids.pvd", time,
+                             solid_series);
       }
   }
 } // namespace dlmfd

@@ -195,6 +195,31 @@ namespace dlmfd
   void TemperatureSolver<dim>::solve_step(const FieldLevels<dim> &velocity, const double time,
                                           const TrilinosWrappers::MPI::Vector *multiplier_force)
   {
+    assemble_step(velocity, time);
+    if (multiplier_force)
+      {
+        // the source as the nodal field M_L^-1 f tested with M, consistent
+        // with the multiplier step (61) (with a consistent M, the plain f
+        // makes the multiplier iteration amplify errors step by step)
+        source_scratch = *multiplier_force;
+        make_mass_consistent(source_scratch);
+        solve_assembled(&source_scratch, time);
+      }
+    else
+      solve_assembled(nullptr, time);
+  }
+
+  template <int dim>
+  void TemperatureSolver<dim>::make_mass_consistent(TrilinosWrappers::MPI::Vector &f)
+  {
+    T_owned = f;
+    T_owned.scale(inverse_lumped_mass);
+    mass.vmult(f, T_owned);
+  }
+
+  template <int dim>
+  void TemperatureSolver<dim>::assemble_step(const FieldLevels<dim> &velocity, const double time)
+  {
     const double dt    = parameters.time.time_step;
     const double kappa = 1. / parameters.physics.peclet;
 
@@ -267,24 +292,59 @@ namespace dlmfd
         }
     rhs.compress(VectorOperation::add);
     rhs_unconstrained.compress(VectorOperation::add);
-    if (multiplier_force)
-      {
-        // the source as the nodal field M_L^-1 f tested with M, consistent
-        // with the multiplier step (61) (with a consistent M, the plain f
-        // makes the multiplier iteration amplify errors step by step)
-        T_owned = *multiplier_force;
-        T_owned.scale(inverse_lumped_mass);
-        mass.vmult(source_scratch, T_owned);
-        rhs += source_scratch;
-        rhs_unconstrained += source_scratch;
-      }
+  }
 
+  template <int dim>
+  void TemperatureSolver<dim>::solve_assembled(const TrilinosWrappers::MPI::Vector *force, const double time)
+  {
+    if (force)
+      {
+        rhs += *force;
+        rhs_unconstrained += *force;
+      }
     TrilinosWrappers::MPI::Vector &T = T_owned;
     T          = T_current;
     iterations = solve_cg(system_matrix, T, rhs, preconditioner, parameters.solvers.temperature_tolerance,
                           parameters.solvers.max_iterations, "temperature step", time);
     constraints_T.distribute(T);
     T_new = T;
+  }
+
+  template <int dim>
+  unsigned int TemperatureSolver<dim>::solve_homogeneous(const TrilinosWrappers::MPI::Vector &f,
+                                                         TrilinosWrappers::MPI::Vector &x,
+                                                         const double relative_tolerance, const double time) const
+  {
+    // the rows of constrained DoFs in system_matrix are diagonal and f is
+    // zero there, so x is zero on the walls; periodic copies by distribute
+    const unsigned int it = solve_cg(system_matrix, x, f, preconditioner, relative_tolerance,
+                                     parameters.solvers.max_iterations, "temperature response (63)", time);
+    constraints_T_hom.distribute(x);
+    return it;
+  }
+
+  template <int dim>
+  void TemperatureSolver<dim>::add_to_flux_balance(const TrilinosWrappers::MPI::Vector &force)
+  {
+    rhs_unconstrained += force;
+  }
+
+  template <int dim>
+  double TemperatureSolver<dim>::integral() const
+  {
+    const QGauss<dim>   quadrature(2);
+    FEValues<dim>       values(fe, quadrature, update_values | update_JxW_values);
+    std::vector<double> T(quadrature.size());
+    double              sum = 0.;
+    for (const auto &cell : dof_T.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values.reinit(cell);
+          values.get_function_values(T_current, T);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            sum += T[q] * values.JxW(q);
+        }
+    return Utilities::MPI::sum(sum, mesh.communicator());
   }
 
   template <int dim>

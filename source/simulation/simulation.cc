@@ -92,10 +92,8 @@ namespace dlmfd
                                static_cast<double>(temperature_solver.last_iterations()),
                                coupling ? static_cast<double>(coupling->rigidity().last().iterations) : 0.,
                                coupling ? coupling->rigidity().last().residual : 0.,
-                               coupling && coupling->surface_temperature() ?
-                                 static_cast<double>(coupling->surface_temperature()->last().iterations) : 0.,
-                               coupling && coupling->surface_temperature() ?
-                                 coupling->surface_temperature()->last().residual : 0.,
+                               temperature_uzawa() ? static_cast<double>(temperature_uzawa()->iterations) : 0.,
+                               temperature_uzawa() ? temperature_uzawa()->residual : 0.,
                                nusselt[0],
                                nusselt[1],
                                nusselt[2],
@@ -119,8 +117,56 @@ namespace dlmfd
         row.push_back(VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise,
                                                         VectorTools::L2_norm));
       }
+    if (coupling && coupling->has_solid_temperature())
+      {
+        const auto  &solid = *coupling->solid_temperature();
+        const double Tf    = temperature_solver.integral();
+        row.push_back(Tf + solid.excess_heat_content());
+        if (plate_system())
+          {
+            // Section 4.3.2: k_e/k_f from the heat flux through the top plate
+            // (83), c from the particles' boundary integrals (81)/(84) with
+            // S_p the disk mesh's area (so that c is (k_r - 1) times the mean
+            // dT_s/dy over the bulk gradient), k_d/k_f = 1 + c phi
+            const auto  &sides    = parameters.boundary.sides;
+            const double gradient = (sides[3].wall_temperature - sides[2].wall_temperature) / parameters.geometry.height;
+            const auto   moment   = solid.boundary_flux_moment();
+            const auto  &area     = solid.areas();
+            double       c = 0., particle_area = 0.;
+            for (unsigned int p = 0; p < moment.size(); ++p)
+              {
+                c += moment[p] / area[p];
+                particle_area += area[p];
+              }
+            c *= parameters.particles.excess_conductivity() / (moment.size() * gradient);
+            const double phi = particle_area / (parameters.geometry.length * parameters.geometry.height);
+            row.push_back(nusselt[3] / gradient);
+            row.push_back(c);
+            row.push_back(1. + c * phi);
+          }
+      }
     row.push_back(wall_timer.wall_time());
     return row;
+  }
+
+  template <int dim>
+  const UzawaResult *Simulation<dim>::temperature_uzawa() const
+  {
+    if (!coupling)
+      return nullptr;
+    if (coupling->has_solid_temperature())
+      return &coupling->solid_temperature()->last();
+    return coupling->surface_temperature() ? &coupling->surface_temperature()->last() : nullptr;
+  }
+
+  template <int dim>
+  bool Simulation<dim>::plate_system() const
+  {
+    // heated through the top plate Gamma_2, the bottom plate at y = 0 (Fig. 12)
+    const auto &sides = parameters.boundary.sides;
+    return sides[2].temperature == SideCondition::Temperature::dirichlet &&
+           sides[3].temperature == SideCondition::Temperature::dirichlet &&
+           sides[3].wall_temperature != sides[2].wall_temperature;
   }
 
   template <int dim>
@@ -169,6 +215,13 @@ namespace dlmfd
               << coupling->rigidity().coupling().n_points() << " points)";
         if (const auto *thermal = coupling->surface_temperature())
           pcout << ", temperature multiplier on " << thermal->coupling().n_dofs() << " surface nodes";
+        if (const auto *solid = coupling->solid_temperature())
+          {
+            pcout << ", solid temperature on " << solid->mesh().triangulation().n_active_cells() << " cells ("
+                  << solid->mesh().n_dofs() << " nodes)";
+            if (solid->simple_scheme_amplification() > 0)
+              pcout << ", simple scheme amplification factor " << solid->simple_scheme_amplification();
+          }
         pcout << std::endl;
       }
 
@@ -181,6 +234,13 @@ namespace dlmfd
       {
         columns.push_back("L2_error_velocity");
         columns.push_back("L2_error_temperature");
+      }
+    if (coupling && coupling->has_solid_temperature())
+      {
+        columns.push_back("heat_content");
+        if (plate_system())
+          for (const char *c : {"k_e", "c", "k_d"})
+            columns.push_back(c);
       }
     columns.push_back("wall_time");
     statistics = std::make_unique<CsvTable>(out.directory + "/statistics.csv", columns, comm);
@@ -206,19 +266,31 @@ namespace dlmfd
     for (unsigned int step = 1; step <= n_steps; ++step)
       {
         const double time = step * dt;
-        {
-          TimerOutput::Scope t(timers, "temperature step (60)");
-          if (coupling)
-            {
-              force_T = 0.;
-              coupling->add_temperature_force(force_T); // lambda_T^n of (60)
-            }
-          temperature_solver.solve_step(flow_solver.velocity_levels(), time, coupling ? &force_T : nullptr);
-        }
-        if (coupling)
+        if (coupling && coupling->has_solid_temperature())
           {
-            TimerOutput::Scope t(timers, "temperature multiplier (61)-(62)");
-            coupling->enforce_surface_temperature(dt, time);
+            TimerOutput::Scope t(timers, parameters.particles.solid_scheme ==
+                                             ParticleParameters::SolidTemperatureScheme::coupled ?
+                                           "fluid and solid temperature, coupled (63)-(65)" :
+                                           "fluid and solid temperature, simple (66)-(67)");
+            temperature_solver.assemble_step(flow_solver.velocity_levels(), time);
+            coupling->solid_temperature_step(time);
+          }
+        else
+          {
+            {
+              TimerOutput::Scope t(timers, "temperature step (60)");
+              if (coupling)
+                {
+                  force_T = 0.;
+                  coupling->add_temperature_force(force_T); // lambda_T^n of (60)
+                }
+              temperature_solver.solve_step(flow_solver.velocity_levels(), time, coupling ? &force_T : nullptr);
+            }
+            if (coupling)
+              {
+                TimerOutput::Scope t(timers, "temperature multiplier (61)-(62)");
+                coupling->enforce_surface_temperature(dt, time);
+              }
           }
         {
           TimerOutput::Scope t(timers, "fluid step (54)-(57)");
@@ -245,6 +317,8 @@ namespace dlmfd
 
         flow_solver.advance();
         temperature_solver.advance();
+        if (coupling && coupling->has_solid_temperature())
+          coupling->advance_solid_temperature();
         if (coupling)
           {
             TimerOutput::Scope t(timers, "particle motion and point location");
@@ -311,7 +385,7 @@ namespace dlmfd
         const auto &P = coupling->particles()[p];
         particle_table->add_row({time, static_cast<double>(step), static_cast<double>(p), P.center[0], P.center[1],
                                  P.orientation, P.radius, P.velocity[0], P.velocity[1], P.angular_velocity,
-                                 d[p].force[0], d[p].force[1], d[p].torque, P.surface_temperature, d[p].heat,
+                                 d[p].force[0], d[p].force[1], d[p].torque, d[p].temperature, d[p].heat,
                                  d[p].heat / (2 * M_PI * P.radius),
                                  static_cast<double>(coupling->rigidity().last().iterations),
                                  coupling->shifted_distance()});

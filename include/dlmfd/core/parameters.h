@@ -212,7 +212,14 @@ namespace dlmfd
     enum class ThermalCondition
     {
       none,                     // no temperature multiplier
-      fixed_surface_temperature // T = T_b on dP, (47)-(48)
+      fixed_surface_temperature, // T = T_b on dP, (47)-(48)
+      solid_temperature          // T_s on the particle's disk mesh, (40)-(42)
+    };
+    /// How the solid temperature and its multiplier are advanced (Section 3.2.2).
+    enum class SolidTemperatureScheme
+    {
+      coupled, // (63)-(65): lambda_T^{n+1} implicit, Uzawa CG
+      simple   // (66)-(67): lambda_T explicit
     };
     enum class MultiplierQuadrature
     {
@@ -233,6 +240,15 @@ namespace dlmfd
     double                density_ratio           = 1.; // rho_r (35)
     double                thermal_expansion_ratio = 0.; // beta_r (36)
     double                channel_shift_height    = 0.; // Section 4.2; 0: off
+    SolidTemperatureScheme solid_scheme            = SolidTemperatureScheme::coupled;
+    double                conductivity_ratio      = 1.; // k_r = k_s / k_f
+    double                heat_capacity_ratio     = 1.; // c_pr = c_ps / c_pf
+    double                solid_heat_source       = 0.; // Q_s of (41), dimensionless
+    double                solid_element_size      = 2.; // of the solid-temperature disk mesh, in h
+    MultiplierQuadrature  solid_quadrature        = MultiplierQuadrature::trapezoidal; // for lambda_T
+    /// rho_r c_pr - 1 and k_r - 1: the solid's excess over the fictitious fluid in (64).
+    double excess_heat_capacity() const { return density_ratio * heat_capacity_ratio - 1.; }
+    double excess_conductivity() const { return conductivity_ratio - 1.; }
     double                uzawa_tolerance      = 1e-8;
     unsigned int          uzawa_max_iterations = 200;
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <dlmfd/coupling/multiplier_constraint.h>
+#include <dlmfd/coupling/solid_temperature.h>
 #include <dlmfd/fe/field_levels.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/temperature_solver.h>
@@ -36,6 +37,13 @@ namespace dlmfd
     void add_temperature_force(TrilinosWrappers::MPI::Vector &f) const;
     /// (61)-(62): T^{n+1} from T* with T = T_b on the particle surfaces.
     void enforce_surface_temperature(double dt, double time);
+    /// With a solid temperature (temperature condition = solid temperature):
+    /// the temperature step (63)-(65) or (66)-(67) after the fluid's
+    /// right-hand side has been assembled, and the advance of T_s.
+    bool has_solid_temperature() const { return solid != nullptr; }
+    void solid_temperature_step(double time) { solid->step(time); }
+    void advance_solid_temperature() { solid->advance(); }
+    const SolidTemperature *solid_temperature() const { return solid.get(); }
     /// int_P lambda^n . v on the viscous right-hand side of (49).
     void add_velocity_force(TrilinosWrappers::MPI::Vector &f) const;
     /// (51)-(53): u^{n+1} from u* with u = U + omega x r in the particles,
@@ -53,7 +61,8 @@ namespace dlmfd
     {
       Tensor<1, 2> force;   // F^H = -int_P lambda + S_p dU/dt
       double       torque = 0.;
-      double       heat   = 0.; // Pe int_dP lambda_T: heat to the fluid per unit time
+      double       heat   = 0.; // heat to the fluid per unit time, units k_f (T_m - T_0)
+      double       temperature = 0.; // T_b, or the mean solid temperature
     };
     std::vector<Diagnostics> diagnostics() const;
 
@@ -84,6 +93,7 @@ namespace dlmfd
     std::unique_ptr<MultiplierConstraint> rigid;
     std::unique_ptr<LagrangianMesh<1, 2>> surface;
     std::unique_ptr<MultiplierConstraint> thermal;
+    std::unique_ptr<SolidTemperature>     solid;
     // the buoyancy of a free particle, (52): int_P T over a scalar disk mesh
     std::unique_ptr<LagrangianMesh<2, 2>> temperature_disk;
     std::unique_ptr<CouplingOperator>     temperature_sampling;
@@ -98,7 +108,7 @@ namespace dlmfd
     std::vector<double>         angular_acceleration;
     double                      shifted = 0.;
 
-    std::vector<std::pair<double, std::string>> disk_series, surface_series;
+    std::vector<std::pair<double, std::string>> disk_series, surface_series, solid_series;
     MPI_Comm                                    comm;
   };
 } // namespace dlmfd

@@ -46,6 +46,25 @@ namespace dlmfd
     void solve_step(const FieldLevels<dim> &velocity, double time,
                     const TrilinosWrappers::MPI::Vector *multiplier_force = nullptr);
 
+    /// The pieces of solve_step for the solid-temperature schemes (63) and
+    /// (66), whose multiplier term int lambda_T Y enters as is:
+    /// assemble_step() builds the right-hand side of (60) without it,
+    /// solve_assembled() adds @p force (condensed, may be null) and solves
+    /// for new_temperature().
+    void assemble_step(const FieldLevels<dim> &velocity, double time);
+    void solve_assembled(const TrilinosWrappers::MPI::Vector *force, double time);
+    /// (M/dt + A/(2Pe)) x = f with homogeneous wall values: the response of
+    /// (63) to a change of the multiplier force f (condensed). x is owned;
+    /// its initial value is the first guess. Returns the CG iterations.
+    unsigned int solve_homogeneous(const TrilinosWrappers::MPI::Vector &f, TrilinosWrappers::MPI::Vector &x,
+                                   double relative_tolerance, double time) const;
+    /// f := M M_L^-1 f: an explicit multiplier force in the form that keeps
+    /// the fluid's response dt M_L^-1 f as in the multiplier step (61).
+    void make_mass_consistent(TrilinosWrappers::MPI::Vector &f);
+    /// Counts @p force (condensed) in the wall heat fluxes of the last step,
+    /// for a multiplier force added to the solution after solve_assembled().
+    void add_to_flux_balance(const TrilinosWrappers::MPI::Vector &force);
+
     /// The temperature as a field a multiplier constraint acts on (61).
     FluidField<dim> multiplier_field();
     TrilinosWrappers::MPI::Vector make_force_vector() const;
@@ -60,6 +79,8 @@ namespace dlmfd
     const TrilinosWrappers::MPI::Vector &temperature() const { return T_current; }
     const TrilinosWrappers::MPI::Vector &new_temperature() const { return T_new; }
     unsigned int last_iterations() const { return iterations; }
+    /// int_Omega T of the current level.
+    double integral() const;
 
     /// Mean heat flux into the fluid through each side (in units of
     /// k_f (T_m - T_0)/L_c: the wall Nusselt number, positive on a heating

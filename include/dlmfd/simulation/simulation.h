@@ -55,6 +55,10 @@ namespace dlmfd
     void                write_wall_nusselt() const;
     void                shift_channel_if_needed();
     void                print_progress(unsigned int step, double time) const;
+    /// The Uzawa result of the temperature multiplier (surface or solid), if any.
+    const UzawaResult *temperature_uzawa() const;
+    /// Dirichlet bottom and top plates at different temperatures (Fig. 12).
+    bool plate_system() const;
 
     Parameters        parameters;
     MPI_Comm          comm;

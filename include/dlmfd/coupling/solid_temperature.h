@@ -1,0 +1,137 @@
+// The particles' own temperature T_s (Section 2.1.1): a Q1 field on each
+// particle's disk mesh, which moves and rotates with the particle, so that
+// T_s lives in the particle frame and (64) has no convection term. The
+// temperature multiplier lambda_T lives on the same mesh (Lambda = H^1(P))
+// and couples T_s to the fluid temperature T_f through the mesh's coupling
+// points (trapezoidal: the paper's collocation-point-like scheme; or Gauss):
+//
+//   C_ij = sum_q w_q phi_i(x_q) psi_j(x_q)   (fluid phi_i, solid psi_j),
+//   D_jk = sum_q w_q psi_j(x_q) psi_k(x_q)   (int_P lambda Y_s and (65)).
+//
+// The solid sub-problem (64) is
+//
+//   S_s T_s^{n+1} = b_s - D lambda_T^{n+1},
+//   S_s = (rho_r c_pr - 1) M_s/dt + (k_r - 1)/(2Pe) A_s,
+//   b_s = ((rho_r c_pr - 1) M_s/dt - (k_r - 1)/(2Pe) A_s) T_s^n + int (Q_s - Q_f) psi,
+//
+// with the consistent Q1 mass M_s and stiffness A_s of the disk mesh. They
+// do not change when the particle moves, so S_s is factorised once.
+//
+// Two schemes (Section 3.2.2):
+// - coupled, (63)-(65): T_f^{n+1}, T_s^{n+1} and lambda_T^{n+1} together.
+//   With the fluid operator S_f of (63), the constraint C^T T_f = D T_s
+//   leaves the Schur problem (C^T S_f^-1 C + D S_s^-1 D) lambda = ..., SPD
+//   when S_s is (rho_r c_pr > 1, k_r >= 1), solved by Uzawa CG: one fluid
+//   solve (CG) and one solid solve (the factorisation) per iteration.
+// - simple, (66)-(67): the fluid step with lambda_T^n, then T_s^{n+1} = T_f^{n+1}
+//   at the coupling points (D T_s = C^T T_f), then lambda_T^{n+1} from (64).
+//   Stable for small |rho_r c_pr - 1| only: the amplification factor of the
+//   explicit coupling is computed at the start, and a factor above 1 stops
+//   the run with a message.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+#include <dlmfd/coupling/coupling_operator.h>
+#include <dlmfd/coupling/multiplier_constraint.h>
+#include <dlmfd/fe/temperature_solver.h>
+#include <dlmfd/particles/lagrangian_mesh.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace dlmfd
+{
+  class SolidTemperature
+  {
+  public:
+    SolidTemperature(const std::vector<Particle> &particles, const Parameters &parameters, double h,
+                     TemperatureSolver<2> &fluid_temperature, const UniformCellLocator<2> &locator, MPI_Comm comm);
+
+    /// The mesh follows the particles; the coupling is re-located.
+    void move(const std::vector<Particle> &particles);
+
+    /// One temperature step from t^n to t^{n+1} = @p time: the fluid
+    /// temperature (63) or (66) into fluid_temperature.new_temperature(), and
+    /// T_s^{n+1}, lambda_T^{n+1} here. The fluid's right-hand side must have
+    /// been assembled (TemperatureSolver::assemble_step).
+    void step(double time);
+    /// Makes T_s^{n+1} the current level (with the fluid's advance()).
+    void advance();
+
+    /// The Uzawa iterations of the last coupled step (0 for the simple scheme)
+    /// and the constraint residual |C^T T_f - D T_s| / scale reached.
+    const UzawaResult &last() const { return last_result; }
+
+    /// int_P f(x, particle) T_s over each particle, at the level
+    /// 3/2 T_s^n - 1/2 T_s^{n-1} (the buoyancy of (52)).
+    std::vector<double> extrapolated_integral(const std::function<double(const Point<2> &, unsigned int)> &f) const;
+    /// int_P T_s / |P| per particle (|P| the disk mesh's area).
+    std::vector<double> mean_temperature() const;
+    /// int_dP n_y T_s = int_P dT_s/dy per particle, for (81).
+    std::vector<double> boundary_flux_moment() const;
+    /// The disk mesh's area per particle.
+    const std::vector<double> &areas() const { return area; }
+    /// Heat the particle gives to the fluid per unit time, in units of
+    /// k_f (T_m - T_0): Pe (Q_s |P| - rho_r c_pr d/dt int_P T_s) over the last step.
+    std::vector<double> heat_to_fluid() const;
+    /// (rho_r c_pr - 1) int_P T_s summed over the particles: the solid's part
+    /// of the heat content int_Omega T_f + (rho_r c_pr - 1) int_P T_s.
+    double excess_heat_content() const;
+    /// max_j |(C^T T_f)_j - (D T_s)_j| / m_j: how far T_s is from the fluid
+    /// temperature at the coupling points (T_f ghosted).
+    double constraint_defect(const TrilinosWrappers::MPI::Vector &T_f) const;
+    /// The amplification factor of the simple scheme, estimated at the start
+    /// (0 for the coupled scheme).
+    double simple_scheme_amplification() const { return amplification; }
+
+    const LagrangianMesh<2, 2> &mesh() const { return disk; }
+    const Vector<double>       &temperature() const { return T_s; }
+    const Vector<double>       &multiplier() const { return lambda; }
+    const CouplingOperator     &coupling() const { return *C; }
+
+  private:
+    void assemble_solid_operators();
+    /// b_s of (64) at t^n (the source at the mid-step time).
+    void assemble_solid_rhs(double time);
+    /// x = D^-1 y (D diagonal for the trapezoidal rule, factorised otherwise).
+    void apply_inverse_D(const Vector<double> &y, Vector<double> &x) const;
+    void solve_coupled(double time);
+    void solve_simple(double time);
+    /// The spectral radius of the simple scheme's linearised step for
+    /// particle 0 (fluid diffusion and convection left out).
+    double estimate_amplification() const;
+    /// v = C^T M_L^-1 C w (w a multiplier vector).
+    void apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const;
+
+    const Parameters            &parameters;
+    TemperatureSolver<2>        &fluid;
+    FluidField<2>                field;
+    const UniformCellLocator<2> &locator;
+    MPI_Comm                     comm;
+    LagrangianMesh<2, 2>         disk;
+    std::unique_ptr<CouplingOperator> C;
+    std::unique_ptr<Function<2>>      fluid_heat_source;
+
+    SparsityPattern      pattern;
+    SparseMatrix<double> mass, stiffness, solid_system, coupling_mass; // M_s, A_s, S_s, D
+    SparseDirectUMFPACK  solid_solver, coupling_mass_solver;
+    bool                 coupling_mass_is_diagonal = false;
+    Vector<double>       coupling_mass_diagonal;
+    Vector<double>       solid_schur_diagonal; // diag(D S_s^-1 D)
+    Vector<double>       inverse_schur_diagonal;
+    std::vector<double>  area;
+
+    Vector<double> T_s, T_s_old, T_s_new, lambda, b_s;
+    double         amplification = 0.;
+    UzawaResult    last_result;
+    double         dt;
+
+    mutable TrilinosWrappers::MPI::Vector force, owned_scratch, ghosted_scratch, T_f, chi;
+  };
+} // namespace dlmfd

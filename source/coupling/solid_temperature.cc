@@ -1,0 +1,486 @@
+#include <dlmfd/core/expression.h>
+#include <dlmfd/core/input_error.h>
+#include <dlmfd/coupling/solid_temperature.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace dlmfd
+{
+  namespace
+  {
+    /// The particle parameters with the solid mesh's element size as the disk's.
+    ParticleParameters solid_mesh_parameters(const ParticleParameters &p)
+    {
+      ParticleParameters q = p;
+      q.disk_element_size  = p.solid_element_size;
+      q.quadrature         = p.solid_quadrature;
+      return q;
+    }
+  } // namespace
+
+  SolidTemperature::SolidTemperature(const std::vector<Particle> &particles, const Parameters &parameters,
+                                     const double h, TemperatureSolver<2> &fluid_temperature,
+                                     const UniformCellLocator<2> &locator, MPI_Comm comm)
+    : parameters(parameters)
+    , fluid(fluid_temperature)
+    , field(fluid_temperature.multiplier_field())
+    , locator(locator)
+    , comm(comm)
+    , disk(particles, solid_mesh_parameters(parameters.particles), h, 1)
+    , dt(parameters.time.time_step)
+  {
+    fluid_heat_source = make_function<2>(parameters.sources.heat_source, 1, "sources/heat source");
+    IndexSet relevant;
+    DoFTools::extract_locally_relevant_dofs(*field.dof_handler, relevant);
+    const IndexSet &owned = field.dof_handler->locally_owned_dofs();
+    for (auto *v : {&force, &owned_scratch, &T_f, &chi})
+      v->reinit(owned, comm);
+    ghosted_scratch.reinit(owned, relevant, comm);
+
+    const unsigned int n = disk.n_dofs();
+    for (auto *v : {&T_s, &T_s_old, &T_s_new, &lambda, &b_s})
+      v->reinit(n);
+    // the solid starts at the initial temperature field: (65) holds at t = 0
+    auto T0 = make_function<2>(parameters.initial.fields.temperature, 1, "initial conditions/temperature");
+    T0->set_time(0.);
+    VectorTools::interpolate(MappingQ1<2, 2>(), disk.dof_handler(), *T0, T_s);
+    T_s_old = T_s;
+    T_s_new = T_s;
+
+    assemble_solid_operators();
+    move(particles);
+
+    if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::simple)
+      {
+        amplification = estimate_amplification();
+        if (amplification > 1. + 1e-6)
+          {
+            char m[400];
+            std::snprintf(m, sizeof(m),
+                          "solid temperature scheme = simple is unstable here: its explicit multiplier "
+                          "amplifies by %.4g > 1 per step (rho_r c_pr - 1 = %g, k_r - 1 = %g, dt = %g); "
+                          "use the coupled scheme, or a smaller time step if k_r is large",
+                          amplification, parameters.particles.excess_heat_capacity(),
+                          parameters.particles.excess_conductivity(), dt);
+            throw RunError(m);
+          }
+      }
+  }
+
+  void SolidTemperature::assemble_solid_operators()
+  {
+    const auto        &pp = parameters.particles;
+    const auto        &dh = disk.dof_handler();
+    const unsigned int n  = dh.n_dofs();
+    DynamicSparsityPattern dsp(n);
+    DoFTools::make_sparsity_pattern(dh, dsp);
+    pattern.copy_from(dsp);
+    mass.reinit(pattern);
+    stiffness.reinit(pattern);
+    solid_system.reinit(pattern);
+    coupling_mass.reinit(pattern);
+
+    // M_s and A_s: consistent Q1 on the disk mesh (independent of where the particle is)
+    const QGauss<2>      quadrature(2);
+    MappingQ1<2, 2>      mapping;
+    FEValues<2, 2>       values(mapping, disk.fe(), quadrature, update_values | update_gradients | update_JxW_values);
+    const unsigned int   k = disk.fe().n_dofs_per_cell();
+    FullMatrix<double>   local_mass(k, k), local_stiffness(k, k);
+    std::vector<types::global_dof_index> dofs(k);
+    area.assign(disk.n_particles(), 0.);
+    for (const auto &cell : dh.active_cell_iterators())
+      {
+        values.reinit(cell);
+        local_mass      = 0.;
+        local_stiffness = 0.;
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            area[cell->material_id()] += values.JxW(q);
+            for (unsigned int i = 0; i < k; ++i)
+              for (unsigned int j = 0; j < k; ++j)
+                {
+                  local_mass(i, j) += values.shape_value(i, q) * values.shape_value(j, q) * values.JxW(q);
+                  local_stiffness(i, j) += values.shape_grad(i, q) * values.shape_grad(j, q) * values.JxW(q);
+                }
+          }
+        cell->get_dof_indices(dofs);
+        mass.add(dofs, local_mass);
+        stiffness.add(dofs, local_stiffness);
+      }
+    // S_s of (64)
+    solid_system.copy_from(mass);
+    solid_system *= pp.excess_heat_capacity() / dt;
+    solid_system.add(0.5 * pp.excess_conductivity() / parameters.physics.peclet, stiffness);
+
+    // D_jk = sum_q w_q psi_j psi_k with the coupling rule: diagonal for the
+    // trapezoidal rule (one shape per point), a mass matrix for Gauss
+    const auto &points        = disk.points();
+    coupling_mass_is_diagonal = true;
+    for (unsigned int q = 0; q < points.size(); ++q)
+      {
+        const unsigned int first = points.first_shape[q], last = points.first_shape[q + 1];
+        coupling_mass_is_diagonal = coupling_mass_is_diagonal && last - first == 1;
+        for (unsigned int a = first; a < last; ++a)
+          for (unsigned int b = first; b < last; ++b)
+            coupling_mass.add(points.shapes[a].dof, points.shapes[b].dof,
+                              points.weight[q] * points.shapes[a].value * points.shapes[b].value);
+      }
+    coupling_mass_diagonal.reinit(n);
+    for (unsigned int j = 0; j < n; ++j)
+      coupling_mass_diagonal(j) = coupling_mass.diag_element(j);
+    if (!coupling_mass_is_diagonal)
+      coupling_mass_solver.initialize(coupling_mass);
+
+    if (pp.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled)
+      {
+        solid_solver.initialize(solid_system); // once: S_s moves with the particle unchanged
+        // diag(D S_s^-1 D), the solid part of the Schur complement's diagonal
+        solid_schur_diagonal.reinit(n);
+        Vector<double> column(n), response(n);
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            column = 0.;
+            for (auto e = coupling_mass.begin(j); e != coupling_mass.end(j); ++e)
+              column(e->column()) = e->value(); // D symmetric: row j is column j
+            solid_solver.vmult(response, column);
+            solid_schur_diagonal(j) = column * response;
+          }
+      }
+  }
+
+  void SolidTemperature::move(const std::vector<Particle> &particles)
+  {
+    disk.move(particles);
+    C = std::make_unique<CouplingOperator>(disk, *field.dof_handler, *field.constraints, locator, comm);
+    if (parameters.particles.solid_scheme != ParticleParameters::SolidTemperatureScheme::coupled)
+      return;
+    // Jacobi for the Schur complement C^T S_f^-1 C + D S_s^-1 D: the fluid
+    // part with S_f ~ M_L/dt, the solid part exact (it does not move)
+    ghosted_scratch        = *field.inverse_lumped_mass;
+    inverse_schur_diagonal = C->schur_diagonal(ghosted_scratch);
+    inverse_schur_diagonal *= dt;
+    inverse_schur_diagonal += solid_schur_diagonal;
+    for (auto &d : inverse_schur_diagonal)
+      d = d > 0 ? 1. / d : 0.;
+  }
+
+  void SolidTemperature::assemble_solid_rhs(const double time)
+  {
+    const auto &pp = parameters.particles;
+    // ((rho_r c_pr - 1) M_s/dt - (k_r - 1)/(2 Pe) A_s) T_s^n
+    Vector<double> scratch(T_s.size());
+    mass.vmult(b_s, T_s);
+    b_s *= pp.excess_heat_capacity() / dt;
+    stiffness.vmult(scratch, T_s);
+    b_s.add(-0.5 * pp.excess_conductivity() / parameters.physics.peclet, scratch);
+    // + int (Q_s - Q_f) psi at the mid-step time, as the fluid's source in (60)
+    fluid_heat_source->set_time(time - 0.5 * dt);
+    const QGauss<2>    quadrature(2);
+    MappingQ1<2, 2>    mapping;
+    FEValues<2, 2>     values(mapping, disk.fe(), quadrature,
+                          update_values | update_quadrature_points | update_JxW_values);
+    const unsigned int k = disk.fe().n_dofs_per_cell();
+    std::vector<types::global_dof_index> dofs(k);
+    for (const auto &cell : disk.dof_handler().active_cell_iterators())
+      {
+        values.reinit(cell);
+        cell->get_dof_indices(dofs);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            const double Q = pp.solid_heat_source - fluid_heat_source->value(values.quadrature_point(q));
+            for (unsigned int i = 0; i < k; ++i)
+              b_s(dofs[i]) += Q * values.shape_value(i, q) * values.JxW(q);
+          }
+      }
+  }
+
+  void SolidTemperature::apply_inverse_D(const Vector<double> &y, Vector<double> &x) const
+  {
+    if (coupling_mass_is_diagonal)
+      for (unsigned int j = 0; j < y.size(); ++j)
+        x(j) = y(j) / coupling_mass_diagonal(j);
+    else
+      coupling_mass_solver.vmult(x, y);
+  }
+
+  void SolidTemperature::step(const double time)
+  {
+    assemble_solid_rhs(time);
+    if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled)
+      solve_coupled(time);
+    else
+      solve_simple(time);
+  }
+
+  void SolidTemperature::solve_coupled(const double time)
+  {
+    const auto        &pp = parameters.particles;
+    const unsigned int n  = disk.n_dofs();
+    Vector<double>     r(n), s(n), z(n), p(n), Sp(n), chi_s(n), scratch(n);
+    const Vector<double> lambda_start = lambda;
+
+    // the first guess lambda^n: T_f = S_f^-1 (b_f + C lambda), T_s = S_s^-1 (b_s - D lambda)
+    force = 0.;
+    C->spread(lambda, force);
+    fluid.solve_assembled(&force, time);
+    T_f = *field.new_solution;
+    coupling_mass.vmult(scratch, lambda);
+    scratch.sadd(-1., 1., b_s);
+    solid_solver.vmult(T_s_new, scratch);
+
+    // residual of (65) as the right-hand side of the Schur problem: r = D T_s - C^T T_f
+    coupling_mass.vmult(r, T_s_new);
+    C->sample(*field.new_solution, s);
+    r -= s;
+    const double size   = std::max(T_f.linfty_norm(), T_s_new.linfty_norm());
+    const double scale  = std::max(C->lumped_mass().l2_norm() * size, 1e-300);
+    const double target = pp.uzawa_tolerance * scale;
+    const double inner  = std::min(parameters.solvers.temperature_tolerance, 1e-2 * pp.uzawa_tolerance);
+
+    auto precondition = [&](const Vector<double> &in, Vector<double> &out) {
+      for (unsigned int j = 0; j < n; ++j)
+        out(j) = in(j) * inverse_schur_diagonal(j);
+    };
+    precondition(r, z);
+    p               = z;
+    double       rz = r * z;
+    unsigned int k  = 0;
+    while (r.l2_norm() > target)
+      {
+        if (k == pp.uzawa_max_iterations)
+          {
+            char m[256];
+            std::snprintf(m, sizeof(m),
+                          "Uzawa iteration of the coupled solid temperature (63)-(65) did not converge in %u "
+                          "iterations (residual %.3g, target %.3g) at t = %.6g",
+                          k, r.l2_norm(), target, time);
+            throw RunError(m);
+          }
+        // S p = C^T S_f^-1 C p + D S_s^-1 D p, with the responses of T_f and T_s
+        force = 0.;
+        C->spread(p, force);
+        chi = 0.;
+        fluid.solve_homogeneous(force, chi, inner, time);
+        ghosted_scratch = chi;
+        C->sample(ghosted_scratch, Sp);
+        coupling_mass.vmult(scratch, p);
+        solid_solver.vmult(chi_s, scratch);
+        chi_s *= -1.;
+        coupling_mass.vmult(scratch, chi_s);
+        Sp -= scratch;
+        const double pSp = p * Sp;
+        if (!(pSp > 0))
+          throw RunError("Uzawa iteration of the coupled solid temperature broke down at t = " +
+                         std::to_string(time) + " (the Schur complement is not positive)");
+        const double alpha = rz / pSp;
+        lambda.add(alpha, p);
+        T_f.add(alpha, chi);
+        T_s_new.add(alpha, chi_s);
+        r.add(-alpha, Sp);
+        precondition(r, z);
+        const double rz_new = r * z;
+        p.sadd(rz_new / rz, 1., z);
+        rz = rz_new;
+        ++k;
+      }
+    *field.new_solution = T_f;
+    // the wall fluxes of this step see the whole multiplier force
+    scratch = lambda;
+    scratch -= lambda_start;
+    force = 0.;
+    C->spread(scratch, force);
+    fluid.add_to_flux_balance(force);
+
+    coupling_mass.vmult(r, T_s_new);
+    C->sample(*field.new_solution, s);
+    r -= s;
+    last_result = {k, r.l2_norm() / scale};
+  }
+
+  void SolidTemperature::solve_simple(const double time)
+  {
+    // (66): the fluid with the old multiplier lambda_T^n
+    force = 0.;
+    C->spread(lambda, force);
+    fluid.make_mass_consistent(force);
+    fluid.solve_assembled(&force, time);
+    // T_s^{n+1} = T_f^{n+1} at the coupling points: D T_s = C^T T_f (65)
+    const unsigned int n = disk.n_dofs();
+    Vector<double>     s(n), scratch(n);
+    C->sample(*field.new_solution, s);
+    apply_inverse_D(s, T_s_new);
+    // (67): D lambda^{n+1} = b_s - S_s T_s^{n+1}
+    solid_system.vmult(scratch, T_s_new);
+    scratch.sadd(-1., 1., b_s);
+    apply_inverse_D(scratch, lambda);
+    last_result = {0, 0.};
+  }
+
+  void SolidTemperature::advance()
+  {
+    T_s_old = T_s;
+    T_s     = T_s_new;
+  }
+
+  void SolidTemperature::apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const
+  {
+    owned_scratch = 0.;
+    C->spread(w, owned_scratch);
+    owned_scratch.scale(*field.inverse_lumped_mass);
+    field.homogeneous_constraints->distribute(owned_scratch);
+    ghosted_scratch = owned_scratch;
+    C->sample(ghosted_scratch, v);
+  }
+
+  double SolidTemperature::estimate_amplification() const
+  {
+    // The simple scheme without fluid diffusion and convection, for the
+    // DoFs of particle 0: T_f gains dt M_L^-1 C lambda^n, so
+    //   T_s^{n+1} = T_s^n + H lambda^n,  H = dt D^-1 C^T M_L^-1 C,
+    //   lambda^{n+1} = -D^-1 [((rho_r c_pr - 1)/dt M_s + (k_r - 1)/(2Pe) A_s) H lambda^n
+    //                         + (k_r - 1)/Pe A_s T_s^n]   (sources left out),
+    // a linear map of (T_s, lambda) whose spectral radius is the factor.
+    // It is 1 for a uniform T_s; a larger one grows without bound.
+    const auto &pp = parameters.particles;
+    std::vector<unsigned int> dofs;
+    for (unsigned int j = 0; j < disk.n_dofs(); ++j)
+      if (disk.particle_of_dof(j) == 0)
+        dofs.push_back(j);
+    const unsigned int m = dofs.size(), n = disk.n_dofs();
+    FullMatrix<double> H(m, m), DA(m, m), DS(m, m);
+    Vector<double>     unit(n), v(n), x(n);
+    const double       ec = pp.excess_heat_capacity(), ek = pp.excess_conductivity(), Pe = parameters.physics.peclet;
+    for (unsigned int c = 0; c < m; ++c)
+      {
+        unit            = 0.;
+        unit(dofs[c])   = 1.;
+        apply_fluid_mass_schur(unit, v);
+        apply_inverse_D(v, x);
+        for (unsigned int r = 0; r < m; ++r)
+          H(r, c) = dt * x(dofs[r]);
+        stiffness.vmult(v, unit);
+        apply_inverse_D(v, x);
+        for (unsigned int r = 0; r < m; ++r)
+          DA(r, c) = x(dofs[r]);
+        mass.vmult(v, unit);
+        apply_inverse_D(v, x);
+        for (unsigned int r = 0; r < m; ++r)
+          DS(r, c) = ec / dt * x(dofs[r]) + 0.5 * ek / Pe * DA(r, c);
+      }
+    FullMatrix<double> DSH(m, m);
+    DS.mmult(DSH, H);
+    LAPACKFullMatrix<double> G(2 * m, 2 * m);
+    for (unsigned int r = 0; r < m; ++r)
+      {
+        G(r, r) = 1.;
+        for (unsigned int c = 0; c < m; ++c)
+          {
+            G(r, m + c)     = H(r, c);
+            G(m + r, c)     = -ek / Pe * DA(r, c);
+            G(m + r, m + c) = -DSH(r, c);
+          }
+      }
+    G.compute_eigenvalues();
+    double radius = 0.;
+    for (unsigned int i = 0; i < 2 * m; ++i)
+      radius = std::max(radius, std::abs(G.eigenvalue(i)));
+    return radius;
+  }
+
+  std::vector<double>
+  SolidTemperature::extrapolated_integral(const std::function<double(const Point<2> &, unsigned int)> &f) const
+  {
+    std::vector<double> result(disk.n_particles(), 0.);
+    const QGauss<2>     quadrature(2);
+    MappingQ1<2, 2>     mapping;
+    FEValues<2, 2>      values(mapping, disk.fe(), quadrature,
+                          update_values | update_quadrature_points | update_JxW_values);
+    std::vector<double> now(quadrature.size()), old(quadrature.size());
+    for (const auto &cell : disk.dof_handler().active_cell_iterators())
+      {
+        values.reinit(cell);
+        values.get_function_values(T_s, now);
+        values.get_function_values(T_s_old, old);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          result[cell->material_id()] +=
+            f(values.quadrature_point(q), cell->material_id()) * (1.5 * now[q] - 0.5 * old[q]) * values.JxW(q);
+      }
+    return result;
+  }
+
+  std::vector<double> SolidTemperature::mean_temperature() const
+  {
+    // int_P T_s = 1^T M_s T_s
+    Vector<double> integral(T_s.size());
+    mass.vmult(integral, T_s);
+    std::vector<double> result(disk.n_particles(), 0.);
+    for (unsigned int j = 0; j < T_s.size(); ++j)
+      result[disk.particle_of_dof(j)] += integral(j);
+    for (unsigned int p = 0; p < result.size(); ++p)
+      result[p] /= area[p];
+    return result;
+  }
+
+  std::vector<double> SolidTemperature::boundary_flux_moment() const
+  {
+    // int_dP n_y T_s = int_P dT_s/dy (divergence theorem on the disk mesh)
+    std::vector<double>         result(disk.n_particles(), 0.);
+    const QGauss<2>             quadrature(2);
+    MappingQ1<2, 2>             mapping;
+    FEValues<2, 2>              values(mapping, disk.fe(), quadrature, update_gradients | update_JxW_values);
+    std::vector<Tensor<1, 2>>   gradient(quadrature.size());
+    for (const auto &cell : disk.dof_handler().active_cell_iterators())
+      {
+        values.reinit(cell);
+        values.get_function_gradients(T_s, gradient);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          result[cell->material_id()] += gradient[q][1] * values.JxW(q);
+      }
+    return result;
+  }
+
+  std::vector<double> SolidTemperature::heat_to_fluid() const
+  {
+    const auto    &pp = parameters.particles;
+    Vector<double> change(T_s), integral(T_s.size());
+    change -= T_s_old;
+    mass.vmult(integral, change);
+    std::vector<double> result(disk.n_particles(), 0.);
+    for (unsigned int j = 0; j < T_s.size(); ++j)
+      result[disk.particle_of_dof(j)] -= pp.density_ratio * pp.heat_capacity_ratio * integral(j) / dt;
+    for (unsigned int p = 0; p < result.size(); ++p)
+      result[p] = parameters.physics.peclet * (result[p] + pp.solid_heat_source * area[p]);
+    return result;
+  }
+
+  double SolidTemperature::excess_heat_content() const
+  {
+    Vector<double> integral(T_s.size());
+    mass.vmult(integral, T_s);
+    double sum = 0.;
+    for (const double x : integral)
+      sum += x;
+    return parameters.particles.excess_heat_capacity() * sum;
+  }
+
+  double SolidTemperature::constraint_defect(const TrilinosWrappers::MPI::Vector &T_fluid) const
+  {
+    const unsigned int n = T_s.size();
+    Vector<double>     s(n), d(n);
+    C->sample(T_fluid, s);
+    coupling_mass.vmult(d, T_s);
+    double defect = 0.;
+    for (unsigned int j = 0; j < n; ++j)
+      defect = std::max(defect, std::abs(s(j) - d(j)) / C->lumped_mass()(j));
+    return defect;
+  }
+} // namespace dlmfd

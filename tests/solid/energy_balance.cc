@@ -1,0 +1,93 @@
+// Energy balance of the solid-temperature schemes (paper Section 3.2.2): a
+// particle held fixed in a closed box with adiabatic walls, no gravity,
+// heat generated in the particle at Q_s = 1. The heat content
+// H(t) = int_Omega T_f + (rho_r c_pr - 1) int_P T_s must grow at Q_s |P|
+// (|P| the disk mesh's area):
+// - coupled (63)-(65): to 1e-6 relative, for both coupling rules;
+// - simple (66)-(67): the fluid takes lambda_T^n and the solid gives
+//   lambda_T^{n+1}, so H lags by exactly dt int_P (lambda_T^N - lambda_T^0);
+//   the test checks that identity (1e-9 relative) and bounds the drift
+//   |H - Q_s |P| t| / (Q_s |P| t) by 3 % (it is dt |int lambda_T^N| / (Q_s |P| t)).
+#include <dlmfd/simulation/simulation.h>
+
+#include "../tests.h"
+
+using namespace dlmfd;
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm                           comm = MPI_COMM_WORLD;
+  dlmfd_tests::Output                      out(comm);
+
+  for (const std::string scheme : {"coupled", "simple"})
+    for (const std::string rule : {"trapezoidal", "gauss"})
+      {
+        ParameterHandler prm;
+        Parameters::declare_parameters(prm);
+        prm.parse_input_from_string(R"(
+          subsection geometry
+            set length = 2
+            set height = 2
+            set cells per unit length = 16
+          end
+          subsection physics
+            set Reynolds number = 40
+            set Peclet number   = 28
+            set Grashof number  = 0
+          end
+          subsection finite element
+            set temperature convection = conservative
+          end
+          subsection particles
+            set particles = 0.93, 1.05, 0.5
+            set motion = fixed
+            set temperature condition = solid temperature
+            set density ratio = 1.1
+            set conductivity ratio = 5
+            set heat capacity ratio = 1
+            set solid heat source = 1
+            set uzawa tolerance = 1e-10
+          end
+          subsection time
+            set time step = 0.01
+            set end time = 0.5
+            set output interval = 50
+          end
+          subsection output
+            set output directory = run
+            set write vtu = false
+            set verbose = false
+          end)");
+        prm.enter_subsection("particles");
+        prm.set("solid temperature scheme", scheme);
+        prm.set("solid multiplier quadrature", rule);
+        prm.leave_subsection();
+        Parameters p;
+        p.parse_parameters(prm);
+
+        Simulation<2>    simulation(p, comm);
+        const RunSummary s     = simulation.run();
+        const auto      &solid = *simulation.particle_coupling()->solid_temperature();
+        const double     generated = p.particles.solid_heat_source * solid.areas()[0] * s.time;
+        const double     H         = s.last.at("heat_content");
+        out << scheme << ", " << rule << ": " << s.steps << " steps, |P| = " << dlmfd_tests::digits(solid.areas()[0], 6)
+            << " (pi a^2 = " << dlmfd_tests::digits(M_PI * 0.25, 6) << ")" << std::endl;
+        if (scheme == "coupled")
+          out << "  |H / (Q_s |P| t) - 1| < 1e-6: " << dlmfd_tests::yes_no(std::abs(H / generated - 1.) < 1e-6)
+              << std::endl;
+        else
+          {
+            double lambda_integral = 0.;
+            const auto &m = solid.coupling().lumped_mass();
+            for (unsigned int j = 0; j < m.size(); ++j)
+              lambda_integral += m(j) * solid.multiplier()(j);
+            const double lag   = p.time.time_step * lambda_integral;
+            const double drift = std::abs(H - generated) / generated;
+            out << "  H = Q_s |P| t - dt int lambda_T^N to 1e-9: "
+                << dlmfd_tests::yes_no(std::abs(H - (generated - lag)) < 1e-9 * generated)
+                << ", drift " << dlmfd_tests::digits(100 * drift, 2) << " % < 3 %: " << dlmfd_tests::yes_no(drift < 0.03)
+                << std::endl;
+          }
+      }
+}
