@@ -61,16 +61,21 @@ namespace dlmfd
 
     if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::simple)
       {
-        amplification = estimate_amplification();
+        // the heat-capacity part of the explicit coupling does not depend on
+        // dt (the paper: (1.8, 5, 1) unstable at any time step): above 1 the
+        // run cannot work. The conduction part does (explicit, like
+        // explicit diffusion), and the fluid's own diffusion, which the
+        // estimate leaves out, damps it: only a warning (Simulation prints it).
+        amplification                 = estimate_amplification(false);
+        amplification_with_conduction = estimate_amplification(true);
         if (amplification > 1. + 1e-6)
           {
             char m[400];
             std::snprintf(m, sizeof(m),
                           "solid temperature scheme = simple is unstable here: its explicit multiplier "
-                          "amplifies by %.4g > 1 per step (rho_r c_pr - 1 = %g, k_r - 1 = %g, dt = %g); "
-                          "use the coupled scheme, or a smaller time step if k_r is large",
-                          amplification, parameters.particles.excess_heat_capacity(),
-                          parameters.particles.excess_conductivity(), dt);
+                          "amplifies the excess heat capacity rho_r c_pr - 1 = %g by %.4g > 1 per step, at "
+                          "any time step; use the coupled scheme",
+                          parameters.particles.excess_heat_capacity(), amplification);
             throw RunError(m);
           }
       }
@@ -341,7 +346,7 @@ namespace dlmfd
     C->sample(ghosted_scratch, v);
   }
 
-  double SolidTemperature::estimate_amplification() const
+  double SolidTemperature::estimate_amplification(const bool with_conduction) const
   {
     // The simple scheme without fluid diffusion and convection, for the
     // DoFs of particle 0: T_f gains dt M_L^-1 C lambda^n, so
@@ -358,7 +363,8 @@ namespace dlmfd
     const unsigned int m = dofs.size(), n = disk.n_dofs();
     FullMatrix<double> H(m, m), DA(m, m), DS(m, m);
     Vector<double>     unit(n), v(n), x(n);
-    const double       ec = pp.excess_heat_capacity(), ek = pp.excess_conductivity(), Pe = parameters.physics.peclet;
+    const double ec = pp.excess_heat_capacity(), ek = with_conduction ? pp.excess_conductivity() : 0.;
+    const double Pe = parameters.physics.peclet;
     for (unsigned int c = 0; c < m; ++c)
       {
         unit            = 0.;

@@ -49,3 +49,16 @@ dlmfd_cli_error_test(particle_too_fast "particle 0 moved|one cell|reduce the tim
 add_test(NAME cli.particle_output
   COMMAND bash -c "rm -rf out && $<TARGET_FILE:dlmfd> --set 'geometry/cells per unit length=16' --set 'time/time step=4e-5' --set 'time/end time=0.0004' --set 'time/output interval=5' --set 'output/output directory=out' ${_dir}/../../prm/eccentric_cylinder.prm > /dev/null && for f in fluid.pvd fluid_000010.pvtu particle_disks.pvd particle_disks_000010.vtu particle_surfaces.pvd particle_surfaces_000010.vtu particles.csv statistics.csv wall_nusselt.csv timing.csv; do test -s out/$f || { echo missing out/$f; exit 1; }; done && grep -q 'particle_surfaces_000010.vtu' out/particle_surfaces.pvd && test $(wc -l < out/particles.csv) -eq 3"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# solid temperature: the coupled scheme where its Uzawa iteration cannot converge
+# ((rho_r c_pr - 1)(k_r - 1) < 0), the simple scheme where its explicit multiplier is unstable
+dlmfd_cli_error_test(coupled_scheme_negative_diffusion "solid temperature scheme|coupled scheme needs|use solid temperature scheme = simple"
+  --set "particles/conductivity ratio=0.5" ${_dir}/../../prm/catalyst_particle.prm)
+dlmfd_cli_error_test(simple_scheme_unstable "simple is unstable|rho_r c_pr - 1 = 0.8|use the coupled scheme"
+  --set "particles/density ratio=1.8" --set "physics/Froude number=0.7957747155" --set "particles/solid multiplier quadrature=trapezoidal"
+  --set "particles/solid temperature scheme=simple" --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/simple_unstable"
+  ${_dir}/../../prm/catalyst_particle.prm)
+# a solid-temperature run writes the solid meshes' series
+add_test(NAME cli.solid_output
+  COMMAND bash -c "rm -rf out_solid && $<TARGET_FILE:dlmfd> --set 'geometry/cells per unit length=8' --set 'time/end time=0.04' --set 'time/output interval=2' --set 'output/write vtu=true' --set 'output/output directory=out_solid' ${_dir}/../../prm/catalyst_particle.prm > /dev/null && for f in particle_solids.pvd particle_solids_000004.vtu particles.csv statistics.csv; do test -s out_solid/$f || { echo missing out_solid/$f; exit 1; }; done && grep -q heat_content out_solid/statistics.csv"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

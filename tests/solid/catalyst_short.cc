@@ -1,0 +1,44 @@
+// A short coarse catalyst particle (prm/catalyst_particle.prm at h = 1/8,
+// 40 steps): the particle heats up and starts to fall. Both schemes give
+// the same vertical velocity and mean solid temperature to 2 % (the simple
+// scheme's multiplier lags one step), and the coupled scheme's Uzawa
+// iteration meets its tolerance within 20 iterations per step.
+#include <dlmfd/simulation/simulation.h>
+
+#include "../tests.h"
+
+#include <map>
+
+using namespace dlmfd;
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm                           comm = MPI_COMM_WORLD;
+  dlmfd_tests::Output                      out(comm);
+
+  std::map<std::string, std::pair<double, double>> result;
+  for (const std::string scheme : {"coupled", "simple"})
+    {
+      const Parameters p = dlmfd_tests::case_parameters(
+        dlmfd_tests::repository_file("prm/catalyst_particle.prm"),
+        {"geometry/cells per unit length=8", "time/end time=0.4", "time/output interval=1",
+         "particles/solid temperature scheme=" + scheme, "output/output directory=run_" + scheme,
+         "output/verbose=false"});
+      Simulation<2>    simulation(p, comm);
+      const RunSummary s = simulation.run();
+      const auto      &P = simulation.particle_coupling()->particles()[0];
+      const double     T = simulation.particle_coupling()->solid_temperature()->mean_temperature()[0];
+      result[scheme]     = {P.velocity[1], T};
+      out << scheme << ": " << s.steps << " steps, U_y = " << dlmfd_tests::digits(P.velocity[1], 3)
+          << ", mean T_s = " << dlmfd_tests::digits(T, 3);
+      if (scheme == "coupled")
+        out << ", Uzawa iterations <= 20: "
+            << dlmfd_tests::yes_no(s.last.at("uzawa_it_temperature") <= 20)
+            << ", residual < 1e-7: " << dlmfd_tests::yes_no(s.last.at("uzawa_residual_temperature") < 1e-7);
+      out << std::endl;
+    }
+  const auto &c = result["coupled"], &s = result["simple"];
+  out << "schemes agree to 2 %: U_y " << dlmfd_tests::yes_no(std::abs(c.first - s.first) < 0.02 * std::abs(c.first))
+      << ", T_s " << dlmfd_tests::yes_no(std::abs(c.second - s.second) < 0.02 * std::abs(c.second)) << std::endl;
+}
