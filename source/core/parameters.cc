@@ -266,6 +266,11 @@ namespace dlmfd
                       "advective: int (u.grad T) Y, the paper's form; conservative: -int T u.grad Y, "
                       "which conserves the heat content exactly also where the particle step leaves "
                       "div u != 0.");
+    prm.declare_entry("temperature theta", "0.5", Patterns::Double(0.5, 1.),
+                      "Implicitness of the temperature diffusion (fluid and solid): 0.5, the paper's "
+                      "Crank-Nicolson (60), (63)-(64); 1, backward Euler, which damps the stiff modes "
+                      "Crank-Nicolson keeps at large time steps (for steady states such as the "
+                      "conductivity cases).");
     prm.leave_subsection();
   }
   void FiniteElementParameters::parse_parameters(ParameterHandler &prm)
@@ -275,6 +280,7 @@ namespace dlmfd
     mass_matrix = prm.get("mass matrix") == "lumped" ? MassMatrix::lumped : MassMatrix::consistent;
     temperature_convection =
       prm.get("temperature convection") == "advective" ? Convection::advective : Convection::conservative;
+    temperature_theta = prm.get_double("temperature theta");
     prm.leave_subsection();
   }
 

@@ -124,7 +124,7 @@ namespace dlmfd
     // S_s of (64)
     solid_system.copy_from(mass);
     solid_system *= pp.excess_heat_capacity() / dt;
-    solid_system.add(0.5 * pp.excess_conductivity() / parameters.physics.peclet, stiffness);
+    solid_system.add(parameters.fe.temperature_theta * pp.excess_conductivity() / parameters.physics.peclet, stiffness);
 
     // D_jk = sum_q w_q psi_j psi_k with the coupling rule: diagonal for the
     // trapezoidal rule (one shape per point), a mass matrix for Gauss
@@ -186,7 +186,7 @@ namespace dlmfd
     mass.vmult(b_s, T_s);
     b_s *= pp.excess_heat_capacity() / dt;
     stiffness.vmult(scratch, T_s);
-    b_s.add(-0.5 * pp.excess_conductivity() / parameters.physics.peclet, scratch);
+    b_s.add(-(1. - parameters.fe.temperature_theta) * pp.excess_conductivity() / parameters.physics.peclet, scratch);
     // + int (Q_s - Q_f) psi at the mid-step time, as the fluid's source in (60)
     fluid_heat_source->set_time(time - 0.5 * dt);
     const QGauss<2>    quadrature(2);
@@ -351,7 +351,7 @@ namespace dlmfd
     // The simple scheme without fluid diffusion and convection, for the
     // DoFs of particle 0: T_f gains dt M_L^-1 C lambda^n, so
     //   T_s^{n+1} = T_s^n + H lambda^n,  H = dt D^-1 C^T M_L^-1 C,
-    //   lambda^{n+1} = -D^-1 [((rho_r c_pr - 1)/dt M_s + (k_r - 1)/(2Pe) A_s) H lambda^n
+    //   lambda^{n+1} = -D^-1 [((rho_r c_pr - 1)/dt M_s + theta (k_r - 1)/Pe A_s) H lambda^n
     //                         + (k_r - 1)/Pe A_s T_s^n]   (sources left out),
     // a linear map of (T_s, lambda) whose spectral radius is the factor.
     // It is 1 for a uniform T_s; a larger one grows without bound.
@@ -380,7 +380,7 @@ namespace dlmfd
         mass.vmult(v, unit);
         apply_inverse_D(v, x);
         for (unsigned int r = 0; r < m; ++r)
-          DS(r, c) = ec / dt * x(dofs[r]) + 0.5 * ek / Pe * DA(r, c);
+          DS(r, c) = ec / dt * x(dofs[r]) + parameters.fe.temperature_theta * ek / Pe * DA(r, c);
       }
     FullMatrix<double> DSH(m, m);
     DS.mmult(DSH, H);

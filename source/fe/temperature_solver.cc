@@ -106,6 +106,7 @@ namespace dlmfd
     const MPI_Comm comm  = mesh.communicator();
     const double   dt    = parameters.time.time_step;
     const double   kappa = 1. / parameters.physics.peclet;
+    const double   theta = parameters.fe.temperature_theta; // 1/2: Crank-Nicolson (60)
 
     TrilinosWrappers::SparsityPattern sp(owned, owned, relevant, comm);
     DoFTools::make_sparsity_pattern(dof_T, sp, constraints_T, false,
@@ -148,7 +149,7 @@ namespace dlmfd
                                              fe_values.JxW(q);
               for (unsigned int i = 0; i < n; ++i)
                 for (unsigned int j = 0; j < n; ++j)
-                  local_system(i, j) = local_mass(i, j) / dt + 0.5 * kappa * local_stiffness(i, j);
+                  local_system(i, j) = local_mass(i, j) / dt + theta * kappa * local_stiffness(i, j);
               computed = true;
             }
           cell->get_dof_indices(dofs);
@@ -222,6 +223,7 @@ namespace dlmfd
   {
     const double dt    = parameters.time.time_step;
     const double kappa = 1. / parameters.physics.peclet;
+    const double theta = parameters.fe.temperature_theta;
 
     rhs               = 0.;
     rhs_unconstrained = 0.;
@@ -264,7 +266,7 @@ namespace dlmfd
             {
               double s = 0;
               for (unsigned int j = 0; j < n; ++j)
-                s += (local_mass(i, j) / dt - 0.5 * kappa * local_stiffness(i, j)) * local_T(j);
+                s += (local_mass(i, j) / dt - (1. - theta) * kappa * local_stiffness(i, j)) * local_T(j);
               cell_rhs(i) = s;
             }
           for (unsigned int q = 0; q < n_q; ++q)

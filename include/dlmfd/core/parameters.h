@@ -160,6 +160,10 @@ namespace dlmfd
     Quadrature quadrature             = Quadrature::gauss;
     MassMatrix mass_matrix            = MassMatrix::consistent;
     Convection temperature_convection = Convection::advective;
+    /// Implicitness of the temperature diffusion, fluid and solid: 0.5 is
+    /// the paper's Crank-Nicolson (60), (63)-(64); 1 (backward Euler) damps
+    /// the stiff modes that Crank-Nicolson keeps at large dt (steady states).
+    double temperature_theta = 0.5;
 
     static void declare_parameters(ParameterHandler &prm);
     void        parse_parameters(ParameterHandler &prm);

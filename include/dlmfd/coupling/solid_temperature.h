@@ -11,10 +11,11 @@
 // The solid sub-problem (64) is
 //
 //   S_s T_s^{n+1} = b_s - D lambda_T^{n+1},
-//   S_s = (rho_r c_pr - 1) M_s/dt + (k_r - 1)/(2Pe) A_s,
-//   b_s = ((rho_r c_pr - 1) M_s/dt - (k_r - 1)/(2Pe) A_s) T_s^n + int (Q_s - Q_f) psi,
+//   S_s = (rho_r c_pr - 1) M_s/dt + theta (k_r - 1)/Pe A_s,
+//   b_s = ((rho_r c_pr - 1) M_s/dt - (1 - theta)(k_r - 1)/Pe A_s) T_s^n + int (Q_s - Q_f) psi,
 //
-// with the consistent Q1 mass M_s and stiffness A_s of the disk mesh. They
+// (theta = 1/2, Crank-Nicolson, in the paper; `temperature theta`) with
+// the consistent Q1 mass M_s and stiffness A_s of the disk mesh. They
 // do not change when the particle moves, so S_s is factorised once.
 //
 // Two schemes (Section 3.2.2):

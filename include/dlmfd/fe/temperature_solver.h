@@ -3,8 +3,9 @@
 //   (M/dt + A/(2Pe)) T^{n+1} = (M/dt - A/(2Pe)) T^n
 //                              - 1/2 (3 C(u^n) T^n - C(u^{n-1}) T^{n-1}) + Q_f,
 //
-// Crank-Nicolson diffusion, Adams-Bashforth convection, C(u)_{ij} =
-// int (u . grad phi_j) phi_i. Walls are Dirichlet or adiabatic; the heat
+// Crank-Nicolson diffusion (or, with `temperature theta` = theta, A/(2Pe)
+// becomes theta A/Pe on the left and (1 - theta) A/Pe on the right),
+// Adams-Bashforth convection, C(u)_{ij} = int (u . grad phi_j) phi_i. Walls are Dirichlet or adiabatic; the heat
 // flux through a wall is recovered from the residual of this discrete
 // equation at the wall nodes (the conservative "consistent flux"), so that
 // the wall Nusselt numbers balance to round-off at a steady state.
@@ -53,7 +54,7 @@ namespace dlmfd
     /// for new_temperature().
     void assemble_step(const FieldLevels<dim> &velocity, double time);
     void solve_assembled(const TrilinosWrappers::MPI::Vector *force, double time);
-    /// (M/dt + A/(2Pe)) x = f with homogeneous wall values: the response of
+    /// (M/dt + theta A/Pe) x = f with homogeneous wall values: the response of
     /// (63) to a change of the multiplier force f (condensed). x is owned;
     /// its initial value is the first guess. Returns the CG iterations.
     unsigned int solve_homogeneous(const TrilinosWrappers::MPI::Vector &f, TrilinosWrappers::MPI::Vector &x,
@@ -99,7 +100,7 @@ namespace dlmfd
     const AffineConstraints<double>      &constraints() const { return constraints_T; }
 
   private:
-    /// R = (M/dt + A/(2Pe)) T^{n+1} - rhs^n at the DoFs of boundary cells.
+    /// R = (M/dt + theta A/Pe) T^{n+1} - rhs^n at the DoFs of boundary cells.
     TrilinosWrappers::MPI::Vector wall_residual() const;
     void make_constraints();
     void assemble_operators();
