@@ -2,27 +2,28 @@
 """Vertical velocity of the catalyst particle against time (paper Fig. 9),
 coupled scheme (63)-(65) against simple scheme (66)-(67), one panel per
 (rho_r, k_r, c_pr), from the particles.csv tables that bench/catalyst_schemes
-copies to doc/data/catalyst_<rho>_<k>_<c>_<scheme>_n<cells>.csv."""
+copies to doc/data/catalyst_<rho>_<k>_<c>_<scheme>_n<cells>_dt<dt>.csv: one
+panel per (rho_r, k_r, c_pr), one curve per scheme, mesh and time step."""
 import csv, glob, os, re
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 here = os.path.dirname(os.path.abspath(__file__))
-pattern = re.compile(r"catalyst_([0-9.]+)_([0-9.]+)_([0-9.]+)_(coupled|simple)_n([0-9]+)\.csv$")
+pattern = re.compile(r"catalyst_([0-9.]+)_([0-9.]+)_([0-9.]+)_(coupled|simple)_n([0-9]+)_dt([0-9.e-]+)\.csv$")
 runs = {}
-for f in glob.glob(os.path.join(here, "data", "catalyst_*_n*.csv")):
+for f in glob.glob(os.path.join(here, "data", "catalyst_*_n*_dt*.csv")):
     m = pattern.search(f)
     if m:
-        runs.setdefault(m.group(1, 2, 3, 5), {})[m.group(4)] = f
+        runs.setdefault(m.group(1, 2, 3), {})[m.group(4, 5, 6)] = f
 keys = sorted(runs)
 fig, axes = plt.subplots(1, max(1, len(keys)), figsize=(5.5 * max(1, len(keys)), 4.2), squeeze=False)
 for ax, key in zip(axes[0], keys):
-    for scheme, style in (("coupled", "-"), ("simple", "--")):
-        if scheme in runs[key]:
-            rows = list(csv.DictReader(open(runs[key][scheme])))
-            ax.plot([float(r["time"]) for r in rows], [float(r["uy"]) for r in rows], style, label=scheme)
-    ax.set_title("(rho_r, k_r, c_pr) = (%s, %s, %s), h = 1/%s" % key)
+    for (scheme, n, dt), f in sorted(runs[key].items()):
+        rows = list(csv.DictReader(open(f)))
+        ax.plot([float(r["time"]) for r in rows], [float(r["uy"]) for r in rows], "-" if scheme == "coupled" else "--",
+                label="%s, h = 1/%s, dt = %s" % (scheme, n, dt))
+    ax.set_title("(rho_r, k_r, c_pr) = (%s, %s, %s)" % key)
     ax.set_xlabel("t")
     ax.set_ylabel("U_y")
     ax.grid(alpha=0.3)

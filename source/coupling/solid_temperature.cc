@@ -61,13 +61,14 @@ namespace dlmfd
 
     if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::simple)
       {
-        // the heat-capacity part of the explicit coupling does not depend on
-        // dt (the paper: (1.8, 5, 1) unstable at any time step): above 1 the
-        // run cannot work. The conduction part does (explicit, like
-        // explicit diffusion), and the fluid's own diffusion, which the
-        // estimate leaves out, damps it: only a warning (Simulation prints it).
-        amplification                 = estimate_amplification(false);
-        amplification_with_conduction = estimate_amplification(true);
+        // the heat-capacity part of the explicit coupling, in the limit of
+        // small dt / (Pe h^2) where the fluid's diffusion does not damp it
+        // (the paper: (1.8, 5, 1) unstable at any time step): above 1 the run
+        // cannot work. The conduction part is not checked: with the fluid's
+        // diffusion left out the same estimate is far too pessimistic (it
+        // gives 792 for k_r = 0.1 at dt = 1, theta = 1, a run that is stable);
+        // a run it destabilises stops at the NaN check.
+        amplification = estimate_amplification();
         if (amplification > 1. + 1e-6)
           {
             char m[400];
@@ -346,58 +347,45 @@ namespace dlmfd
     C->sample(ghosted_scratch, v);
   }
 
-  double SolidTemperature::estimate_amplification(const bool with_conduction) const
+  double SolidTemperature::estimate_amplification() const
   {
-    // The simple scheme without fluid diffusion and convection, for the
-    // DoFs of particle 0: T_f gains dt M_L^-1 C lambda^n, so
+    // The simple scheme without fluid diffusion and convection and without
+    // the solid's conduction, for the DoFs of particle 0: T_f gains
+    // dt M_L^-1 C lambda^n, so
     //   T_s^{n+1} = T_s^n + H lambda^n,  H = dt D^-1 C^T M_L^-1 C,
-    //   lambda^{n+1} = -D^-1 [((rho_r c_pr - 1)/dt M_s + theta (k_r - 1)/Pe A_s) H lambda^n
-    //                         + (k_r - 1)/Pe A_s T_s^n]   (sources left out),
-    // a linear map of (T_s, lambda) whose spectral radius is the factor.
-    // It is 1 for a uniform T_s; a larger one grows without bound.
-    const auto &pp = parameters.particles;
+    //   lambda^{n+1} = -(rho_r c_pr - 1)/dt D^-1 M_s H lambda^n   (sources left out).
+    // The map of (T_s, lambda) has the eigenvalue 1 (uniform T_s, lambda = 0)
+    // and those of the lambda block, whose spectral radius is the factor.
     std::vector<unsigned int> dofs;
     for (unsigned int j = 0; j < disk.n_dofs(); ++j)
       if (disk.particle_of_dof(j) == 0)
         dofs.push_back(j);
     const unsigned int m = dofs.size(), n = disk.n_dofs();
-    FullMatrix<double> H(m, m), DA(m, m), DS(m, m);
+    FullMatrix<double> H(m, m), DM(m, m);
     Vector<double>     unit(n), v(n), x(n);
-    const double ec = pp.excess_heat_capacity(), ek = with_conduction ? pp.excess_conductivity() : 0.;
-    const double Pe = parameters.physics.peclet;
     for (unsigned int c = 0; c < m; ++c)
       {
-        unit            = 0.;
-        unit(dofs[c])   = 1.;
+        unit          = 0.;
+        unit(dofs[c]) = 1.;
         apply_fluid_mass_schur(unit, v);
         apply_inverse_D(v, x);
         for (unsigned int r = 0; r < m; ++r)
           H(r, c) = dt * x(dofs[r]);
-        stiffness.vmult(v, unit);
-        apply_inverse_D(v, x);
-        for (unsigned int r = 0; r < m; ++r)
-          DA(r, c) = x(dofs[r]);
         mass.vmult(v, unit);
         apply_inverse_D(v, x);
         for (unsigned int r = 0; r < m; ++r)
-          DS(r, c) = ec / dt * x(dofs[r]) + parameters.fe.temperature_theta * ek / Pe * DA(r, c);
+          DM(r, c) = x(dofs[r]);
       }
-    FullMatrix<double> DSH(m, m);
-    DS.mmult(DSH, H);
-    LAPACKFullMatrix<double> G(2 * m, 2 * m);
+    FullMatrix<double> DMH(m, m);
+    DM.mmult(DMH, H);
+    LAPACKFullMatrix<double> G(m, m);
+    const double             factor = parameters.particles.excess_heat_capacity() / dt;
     for (unsigned int r = 0; r < m; ++r)
-      {
-        G(r, r) = 1.;
-        for (unsigned int c = 0; c < m; ++c)
-          {
-            G(r, m + c)     = H(r, c);
-            G(m + r, c)     = -ek / Pe * DA(r, c);
-            G(m + r, m + c) = -DSH(r, c);
-          }
-      }
+      for (unsigned int c = 0; c < m; ++c)
+        G(r, c) = -factor * DMH(r, c);
     G.compute_eigenvalues();
-    double radius = 0.;
-    for (unsigned int i = 0; i < 2 * m; ++i)
+    double radius = 1.;
+    for (unsigned int i = 0; i < m; ++i)
       radius = std::max(radius, std::abs(G.eigenvalue(i)));
     return radius;
   }

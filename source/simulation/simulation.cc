@@ -220,17 +220,9 @@ namespace dlmfd
             pcout << ", solid temperature on " << solid->mesh().triangulation().n_active_cells() << " cells ("
                   << solid->mesh().n_dofs() << " nodes)";
             if (solid->simple_scheme_amplification() > 0)
-              pcout << ", simple scheme amplification factor " << solid->simple_scheme_amplification() << " ("
-                    << solid->simple_scheme_amplification_with_conduction() << " with the solid's conduction)";
+              pcout << ", simple scheme amplification factor " << solid->simple_scheme_amplification();
           }
         pcout << std::endl;
-        const auto *solid = coupling->solid_temperature();
-        if (solid && solid->simple_scheme_amplification_with_conduction() > 1. + 1e-6 &&
-            Utilities::MPI::this_mpi_process(comm) == 0)
-          std::cerr << "dlmfd: warning: the simple scheme's explicit solid conduction may be unstable at this "
-                       "time step (estimated factor "
-                    << solid->simple_scheme_amplification_with_conduction()
-                    << " without the fluid's diffusion); reduce the time step if the run blows up" << std::endl;
       }
 
     std::vector<std::string> columns = {"time",           "step",           "kinetic_energy",

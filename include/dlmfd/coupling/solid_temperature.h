@@ -87,13 +87,10 @@ namespace dlmfd
     /// max_j |(C^T T_f)_j - (D T_s)_j| / m_j: how far T_s is from the fluid
     /// temperature at the coupling points (T_f ghosted).
     double constraint_defect(const TrilinosWrappers::MPI::Vector &T_f) const;
-    /// The amplification factor of the simple scheme, estimated at the start
-    /// (0 for the coupled scheme): from the excess heat capacity alone
-    /// (independent of dt; above 1 the constructor throws), and with the
-    /// solid's conduction (explicit, dt-dependent; the fluid's diffusion,
-    /// left out, damps it, so above 1 is a warning).
+    /// The amplification factor of the simple scheme from its excess heat
+    /// capacity, estimated at the start (0 for the coupled scheme; above 1
+    /// the constructor throws).
     double simple_scheme_amplification() const { return amplification; }
-    double simple_scheme_amplification_with_conduction() const { return amplification_with_conduction; }
 
     const LagrangianMesh<2, 2> &mesh() const { return disk; }
     const Vector<double>       &temperature() const { return T_s; }
@@ -109,8 +106,9 @@ namespace dlmfd
     void solve_coupled(double time);
     void solve_simple(double time);
     /// The spectral radius of the simple scheme's linearised step for
-    /// particle 0 (fluid diffusion and convection left out).
-    double estimate_amplification(bool with_conduction) const;
+    /// particle 0 from its excess heat capacity (fluid diffusion and
+    /// convection and the solid's conduction left out).
+    double estimate_amplification() const;
     /// v = C^T M_L^-1 C w (w a multiplier vector).
     void apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const;
 
@@ -133,7 +131,7 @@ namespace dlmfd
     std::vector<double>  area;
 
     Vector<double> T_s, T_s_old, T_s_new, lambda, b_s;
-    double         amplification = 0., amplification_with_conduction = 0.;
+    double         amplification = 0.;
     UzawaResult    last_result;
     double         dt;
 

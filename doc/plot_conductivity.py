@@ -1,0 +1,49 @@
+#!/usr/bin/python3
+"""Effective conductivity without flow (paper Fig. 13) from the tables of
+bench/effective_conductivity: (a) the dilute-limit coefficient c against k_r
+with 2(k_r - 1)/(k_r + 1); (b) k_e/k_f of the square array at k_r = 5 against
+the area fraction, with Perrins et al.'s closed form."""
+import csv, os
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+here = os.path.dirname(os.path.abspath(__file__))
+fig, (ax_c, ax_k) = plt.subplots(1, 2, figsize=(11, 4.5))
+dilute = os.path.join(here, "data", "conductivity_dilute.csv")
+if os.path.exists(dilute):
+    rows = list(csv.DictReader(open(dilute)))
+    k = [0.1 + 0.05 * i for i in range(800)]
+    ax_c.plot(k, [2 * (x - 1) / (x + 1) for x in k], "k-", lw=1, label="dilute limit 2(k_r - 1)/(k_r + 1)")
+    for mesh, marker in (("coarse", "o"), ("fine", "s")):
+        sel = [r for r in rows if r["mesh"] == mesh]
+        if sel:
+            ax_c.plot([float(r["k_r"]) for r in sel], [float(r["c"]) for r in sel], marker, mfc="none",
+                      label="%s (h = %s)" % (mesh, sel[0]["h"]))
+    ax_c.set_xscale("log")
+    ax_c.set_xlabel("k_r")
+    ax_c.set_ylabel("c")
+    ax_c.set_title("one particle in a 16d x 16d cell (phi = 0.00307)")
+square = os.path.join(here, "data", "conductivity_square.csv")
+if os.path.exists(square):
+    rows = list(csv.DictReader(open(square)))
+    def perrins(phi, kr=5.0):
+        T = (1 + kr) / (1 - kr)
+        return 1 - 2 * phi / (T + phi - 0.305827 * phi**4 * T / (T * T - 1.402958 * phi**8) - 0.013362 * phi**8 / T)
+    p = [0.005 * i for i in range(0, 141)]
+    ax_k.plot(p, [perrins(x) for x in p], "k-", lw=1, label="Perrins et al. (1979)")
+    for mesh, marker in (("coarse", "o"), ("fine", "s")):
+        sel = [r for r in rows if r["mesh"] == mesh]
+        if sel:
+            ax_k.plot([float(r["phi"]) for r in sel], [float(r["k_e"]) for r in sel], marker, mfc="none",
+                      label="%s (h = %s)" % (mesh, sel[0]["h"]))
+    ax_k.set_xlabel("area fraction phi")
+    ax_k.set_ylabel("k_e / k_f")
+    ax_k.set_title("square array, k_r = 5")
+for ax in (ax_c, ax_k):
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+fig.tight_layout()
+out = os.path.join(here, "figures", "effective_conductivity.png")
+fig.savefig(out, dpi=110)
+print("wrote", out)
