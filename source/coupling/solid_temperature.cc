@@ -220,11 +220,16 @@ namespace dlmfd
 
   void SolidTemperature::step(const double time)
   {
+    const Vector<double> lambda_old = lambda;
     assemble_solid_rhs(time);
     if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled)
       solve_coupled(time);
     else
       solve_simple(time);
+    Vector<double> change = lambda;
+    change -= lambda_old;
+    const double size = lambda.l2_norm();
+    lambda_change     = size > 0 ? change.l2_norm() / size : change.l2_norm();
   }
 
   void SolidTemperature::solve_coupled(const double time)

@@ -310,7 +310,9 @@ namespace dlmfd
         const double change_u = relative_change(flow_solver.new_velocity(), flow_solver.velocity(), scratch[0], scratch[1]);
         const double change_T =
           relative_change(temperature_solver.new_temperature(), temperature_solver.temperature(), scratch[2], scratch[3]);
-        const double steady_residual = std::max(change_u, change_T) / dt;
+        const double change_multiplier =
+          coupling && coupling->has_solid_temperature() ? coupling->solid_temperature()->multiplier_change() : 0.;
+        const double steady_residual = std::max({change_u, change_T, change_multiplier}) / dt;
         if (!std::isfinite(steady_residual))
           throw RunError("the solution is not finite (NaN or Inf) at step " + std::to_string(step) +
                          ", t = " + std::to_string(time) + "; the run is unstable (reduce the time step?)");

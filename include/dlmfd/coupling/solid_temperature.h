@@ -68,6 +68,10 @@ namespace dlmfd
     /// The Uzawa iterations of the last coupled step (0 for the simple scheme)
     /// and the constraint residual |C^T T_f - D T_s| / scale reached.
     const UzawaResult &last() const { return last_result; }
+    /// |lambda_T^{n+1} - lambda_T^n| / |lambda_T^{n+1}| of the last step (the
+    /// change itself if lambda_T is zero): part of the steady-state residual,
+    /// since the simple scheme's first step changes lambda_T but not T_f.
+    double multiplier_change() const { return lambda_change; }
 
     /// int_P f(x, particle) T_s over each particle, at the level
     /// 3/2 T_s^n - 1/2 T_s^{n-1} (the buoyancy of (52)).
@@ -132,6 +136,7 @@ namespace dlmfd
 
     Vector<double> T_s, T_s_old, T_s_new, lambda, b_s;
     double         amplification = 0.;
+    double         lambda_change = 0.;
     UzawaResult    last_result;
     double         dt;
 
