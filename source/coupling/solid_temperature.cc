@@ -8,6 +8,8 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
@@ -232,12 +234,33 @@ namespace dlmfd
     lambda_change     = size > 0 ? change.l2_norm() / size : change.l2_norm();
   }
 
+  void SolidTemperature::apply_schur(const Vector<double> &p, Vector<double> &Sp, const double time) const
+  {
+    // S p = C^T S_f^-1 C p + D S_s^-1 D p
+    const unsigned int n = p.size();
+    Vector<double>     scratch(n), response(n);
+    force = 0.;
+    C->spread(p, force);
+    chi = 0.;
+    fluid.solve_homogeneous(force, chi, inner_tolerance(), time);
+    ghosted_scratch = chi;
+    C->sample(ghosted_scratch, Sp);
+    coupling_mass.vmult(scratch, p);
+    solid_solver.vmult(response, scratch);
+    coupling_mass.vmult_add(Sp, response);
+  }
+
+  double SolidTemperature::inner_tolerance() const
+  {
+    // the fluid solves inside the Uzawa iteration, well below its tolerance
+    return std::min(parameters.solvers.temperature_tolerance, 1e-2 * parameters.particles.uzawa_tolerance);
+  }
+
   void SolidTemperature::solve_coupled(const double time)
   {
     const auto        &pp = parameters.particles;
     const unsigned int n  = disk.n_dofs();
-    Vector<double>     r(n), s(n), z(n), p(n), Sp(n), chi_s(n), scratch(n);
-    const Vector<double> lambda_start = lambda;
+    Vector<double>     r(n), s(n), scratch(n);
 
     // the first guess lambda^n: T_f = S_f^-1 (b_f + C lambda), T_s = S_s^-1 (b_s - D lambda)
     force = 0.;
@@ -248,73 +271,65 @@ namespace dlmfd
     scratch.sadd(-1., 1., b_s);
     solid_solver.vmult(T_s_new, scratch);
 
-    // residual of (65) as the right-hand side of the Schur problem: r = D T_s - C^T T_f
+    // (65) for the correction dlambda: S dlambda = r = D T_s - C^T T_f
     coupling_mass.vmult(r, T_s_new);
     C->sample(*field.new_solution, s);
     r -= s;
     const double size   = std::max(T_f.linfty_norm(), T_s_new.linfty_norm());
     const double scale  = std::max(C->lumped_mass().l2_norm() * size, 1e-300);
     const double target = pp.uzawa_tolerance * scale;
-    const double inner  = std::min(parameters.solvers.temperature_tolerance, 1e-2 * pp.uzawa_tolerance);
 
-    auto precondition = [&](const Vector<double> &in, Vector<double> &out) {
-      for (unsigned int j = 0; j < n; ++j)
-        out(j) = in(j) * inverse_schur_diagonal(j);
-    };
-    precondition(r, z);
-    p               = z;
-    double       rz = r * z;
-    unsigned int k  = 0;
-    while (r.l2_norm() > target)
+    struct Schur
+    {
+      const SolidTemperature &self;
+      double                  time;
+      void vmult(Vector<double> &dst, const Vector<double> &src) const { self.apply_schur(src, dst, time); }
+    } schur{*this, time};
+    struct Jacobi
+    {
+      const Vector<double> &inverse_diagonal;
+      void                  vmult(Vector<double> &dst, const Vector<double> &src) const
       {
-        if (k == pp.uzawa_max_iterations)
-          {
-            char m[256];
-            std::snprintf(m, sizeof(m),
-                          "Uzawa iteration of the coupled solid temperature (63)-(65) did not converge in %u "
-                          "iterations (residual %.3g, target %.3g) at t = %.6g",
-                          k, r.l2_norm(), target, time);
-            throw RunError(m);
-          }
-        // S p = C^T S_f^-1 C p + D S_s^-1 D p, with the responses of T_f and T_s
-        force = 0.;
-        C->spread(p, force);
-        chi = 0.;
-        fluid.solve_homogeneous(force, chi, inner, time);
-        ghosted_scratch = chi;
-        C->sample(ghosted_scratch, Sp);
-        coupling_mass.vmult(scratch, p);
-        solid_solver.vmult(chi_s, scratch);
-        chi_s *= -1.;
-        coupling_mass.vmult(scratch, chi_s);
-        Sp -= scratch;
-        const double pSp = p * Sp;
-        if (!(pSp > 0))
-          throw RunError("Uzawa iteration of the coupled solid temperature broke down at t = " +
-                         std::to_string(time) + " (the Schur complement is not positive)");
-        const double alpha = rz / pSp;
-        lambda.add(alpha, p);
-        T_f.add(alpha, chi);
-        T_s_new.add(alpha, chi_s);
-        r.add(-alpha, Sp);
-        precondition(r, z);
-        const double rz_new = r * z;
-        p.sadd(rz_new / rz, 1., z);
-        rz = rz_new;
-        ++k;
+        dst = src;
+        dst.scale(inverse_diagonal);
       }
-    *field.new_solution = T_f;
-    // the wall fluxes of this step see the whole multiplier force
-    scratch = lambda;
-    scratch -= lambda_start;
+    } jacobi{inverse_schur_diagonal};
+    Vector<double> dlambda(n);
+    SolverControl  control(pp.uzawa_max_iterations, target, false, false);
+    SolverCG<Vector<double>> cg(control);
+    try
+      {
+        if (r.l2_norm() > target)
+          cg.solve(schur, dlambda, r, jacobi);
+      }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        char m[256];
+        std::snprintf(m, sizeof(m),
+                      "Uzawa iteration of the coupled solid temperature (63)-(65) did not converge in %u "
+                      "iterations (residual %.3g, target %.3g) at t = %.6g",
+                      e.last_step, e.last_residual, target, time);
+        throw RunError(m);
+      }
+
+    // lambda^{n+1} = lambda^n + dlambda and the responses of T_f and T_s to it
+    lambda += dlambda;
     force = 0.;
-    C->spread(scratch, force);
-    fluid.add_to_flux_balance(force);
+    C->spread(dlambda, force);
+    chi = 0.;
+    fluid.solve_homogeneous(force, chi, inner_tolerance(), time);
+    T_f += chi;
+    *field.new_solution = T_f;
+    fluid.add_to_flux_balance(force); // the wall fluxes see the whole multiplier force
+    coupling_mass.vmult(scratch, dlambda);
+    Vector<double> response(n);
+    solid_solver.vmult(response, scratch);
+    T_s_new -= response;
 
     coupling_mass.vmult(r, T_s_new);
     C->sample(*field.new_solution, s);
     r -= s;
-    last_result = {k, r.l2_norm() / scale};
+    last_result = {control.last_step(), r.l2_norm() / scale};
   }
 
   void SolidTemperature::solve_simple(const double time)

@@ -108,6 +108,9 @@ namespace dlmfd
     /// x = D^-1 y (D diagonal for the trapezoidal rule, factorised otherwise).
     void apply_inverse_D(const Vector<double> &y, Vector<double> &x) const;
     void solve_coupled(double time);
+    /// S p = (C^T S_f^-1 C + D S_s^-1 D) p: the Schur complement of (63)-(65).
+    void apply_schur(const Vector<double> &p, Vector<double> &Sp, double time) const;
+    double inner_tolerance() const;
     void solve_simple(double time);
     /// The spectral radius of the simple scheme's linearised step for
     /// particle 0 from its excess heat capacity (fluid diffusion and
