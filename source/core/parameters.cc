@@ -528,9 +528,11 @@ namespace dlmfd
   // ------------------------------------------------------------ all of them
   void Parameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.declare_entry("discretisation", "finite element", Patterns::Selection("finite element"),
+    prm.declare_entry("discretisation", "finite element", Patterns::Selection("finite element|finite difference"),
                       "The discretisation of the model: finite element (deal.II, Section 3 in "
-                      "weak form).");
+                      "weak form, MPI), or finite difference (the paper's half-staggered scheme of "
+                      "Section 3.1.1 with ADI and a direct pressure solve; serial; the finite element "
+                      "subsection's quadrature and mass matrix do not apply).");
     GeometryParameters::declare_parameters(prm);
     PhysicsParameters::declare_parameters(prm);
     BoundaryParameters::declare_parameters(prm);
@@ -546,7 +548,8 @@ namespace dlmfd
 
   void Parameters::parse_parameters(ParameterHandler &prm, const std::string &file)
   {
-    discretisation = Discretisation::finite_element;
+    discretisation = prm.get("discretisation") == "finite difference" ? Discretisation::finite_difference :
+                                                                        Discretisation::finite_element;
     geometry.parse_parameters(prm);
     physics.parse_parameters(prm);
     boundary.parse_parameters(prm);
@@ -579,6 +582,9 @@ namespace dlmfd
       fail({"geometry"}, "height", "height times cells per unit length must be a whole number (uniform square cells)");
     if (geometry.n_cells_x() < 2 || geometry.n_cells_y() < 2)
       fail({"geometry"}, "cells per unit length", "the mesh needs at least 2 cells in each direction");
+    if (discretisation == Discretisation::finite_difference && fe.temperature_theta != 0.5)
+      fail({"finite element"}, "temperature theta",
+           "the finite-difference temperature step is the ADI Crank-Nicolson of (59): theta must be 0.5");
     if (physics.reynolds <= 0.)
       fail({"physics"}, "Reynolds number", "must be positive");
     if (physics.peclet <= 0.)

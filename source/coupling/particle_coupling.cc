@@ -1,3 +1,4 @@
+#include <dlmfd/core/input_error.h>
 #include <dlmfd/coupling/particle_coupling.h>
 
 #include <deal.II/numerics/data_out.h>
@@ -24,8 +25,8 @@ namespace dlmfd
     }
   } // namespace
 
-  ParticleCoupling::ParticleCoupling(const Parameters &parameters, const FluidMesh<2> &mesh, FlowSolver<2> &flow,
-                                     TemperatureSolver<2> &temperature)
+  ParticleCoupling::ParticleCoupling(const Parameters &parameters, const FluidMesh<2> &mesh, FlowDiscretisation<2> &flow,
+                                     TemperatureDiscretisation<2> &temperature)
     : parameters(parameters)
     , mesh(mesh)
     , state(make_particles(parameters.particles))

@@ -30,7 +30,7 @@ namespace dlmfd
   } // namespace
 
   SolidTemperature::SolidTemperature(const std::vector<Particle> &particles, const Parameters &parameters,
-                                     const double h, TemperatureSolver<2> &fluid_temperature,
+                                     const double h, TemperatureDiscretisation<2> &fluid_temperature,
                                      const UniformCellLocator<2> &locator, MPI_Comm comm)
     : parameters(parameters)
     , fluid(fluid_temperature)

@@ -1,6 +1,7 @@
 #include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
-#include <dlmfd/fe/constraint_tools.h>
+#include <dlmfd/mesh/constraint_tools.h>
+#include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/linear_solve.h>
 
@@ -60,30 +61,7 @@ namespace dlmfd
   template <int dim>
   void FlowSolver<dim>::make_constraints()
   {
-    constraints_u.clear();
-    constraints_u.reinit(relevant_u);
-    if (mesh.periodic_in_x())
-      DoFTools::make_periodicity_constraints(dof_u, static_cast<types::boundary_id>(Side::left),
-                                             static_cast<types::boundary_id>(Side::right), 0,
-                                             constraints_u);
-    // Walls at rest first, then moving walls: a corner shared by a wall at
-    // rest and a moving one stays at rest (interpolate_boundary_values does
-    // not overwrite an existing constraint).
-    for (const bool moving : {false, true})
-      for (unsigned int s = 0; s < n_sides; ++s)
-        {
-          if (mesh.periodic_in_x() && s < 2)
-            continue;
-          const SideCondition &c = parameters.boundary.sides[s];
-          if ((c.velocity == SideCondition::Velocity::moving_wall) != moving)
-            continue;
-          const Tensor<1, dim> w = to_dim<dim>(c.wall_velocity);
-          std::vector<double>  values(w.begin_raw(), w.end_raw());
-          VectorTools::interpolate_boundary_values(dof_u, static_cast<types::boundary_id>(s),
-                                                   Functions::ConstantFunction<dim>(values),
-                                                   constraints_u);
-        }
-    constraints_u.close();
+    make_velocity_constraints(dof_u, mesh, parameters.boundary, constraints_u);
     constraints_u_hom.copy_from(homogeneous_copy(constraints_u));
   }
 
@@ -441,14 +419,8 @@ namespace dlmfd
         velocity_shift = std::make_unique<CellShift<dim>>(dof_u, mesh.cell_size());
         pressure_shift = std::make_unique<CellShift<dim>>(dof_p, mesh.cell_size());
       }
-    auto far_field = make_function<dim>(parameters.initial.fields.velocity, dim, "initial conditions/velocity");
-    for (auto *u : {&u_current, &u_previous})
-      {
-        velocity_shift->apply(*u, [&](const Point<dim> &x, const unsigned int c) { return far_field->value(x, c); });
-        u_owned = *u;
-        constraints_u.distribute(u_owned);
-        *u = u_owned;
-      }
+    shift_levels_up(*velocity_shift, {&u_current, &u_previous}, parameters.initial.fields.velocity, dim,
+                    "initial conditions/velocity", constraints_u, u_owned);
     u_new = u_current;
     // the pressure of the bottom row stays (the far field is at rest)
     p_ghosted.reinit(owned_p, relevant_p, mesh.communicator());
@@ -463,20 +435,7 @@ namespace dlmfd
   template <int dim>
   double FlowSolver<dim>::kinetic_energy() const
   {
-    const QGauss<dim>                quadrature(2);
-    FEValues<dim>                    fe_values(fe_u, quadrature, update_values | update_JxW_values);
-    const FEValuesExtractors::Vector velocities(0);
-    std::vector<Tensor<1, dim>>      u(quadrature.size());
-    double                           e = 0;
-    for (const auto &cell : dof_u.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          fe_values.reinit(cell);
-          fe_values[velocities].get_function_values(u_current, u);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            e += 0.5 * u[q].norm_square() * fe_values.JxW(q);
-        }
-    return Utilities::MPI::sum(e, mesh.communicator());
+    return dlmfd::kinetic_energy(dof_u, u_current);
   }
 
   template <int dim>

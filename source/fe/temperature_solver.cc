@@ -1,6 +1,7 @@
 #include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
-#include <dlmfd/fe/constraint_tools.h>
+#include <dlmfd/mesh/constraint_tools.h>
+#include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/fe/temperature_solver.h>
 
@@ -44,59 +45,13 @@ namespace dlmfd
     T_owned.reinit(owned, comm);
     source_scratch.reinit(owned, comm);
 
-    // Wall DoFs and their weights for the flux of each side.
-    std::vector<IndexSet> on_side(n_sides);
-    for (unsigned int s = 0; s < n_sides; ++s)
-      on_side[s] = DoFTools::extract_boundary_dofs(dof_T, ComponentMask(),
-                                                   {static_cast<types::boundary_id>(s)});
-    auto is_dirichlet = [&](const unsigned int s) {
-      return !(mesh.periodic_in_x() && s < 2) &&
-             parameters.boundary.sides[s].temperature == SideCondition::Temperature::dirichlet;
-    };
-    for (unsigned int s = 0; s < n_sides; ++s)
-      {
-        wall_dofs[s].clear();
-        if (mesh.periodic_in_x() && s < 2)
-          continue;
-        for (const auto i : on_side[s])
-          {
-            if (!owned.is_element(i))
-              continue;
-            unsigned int n_dirichlet = 0;
-            for (unsigned int r = 0; r < n_sides; ++r)
-              if (is_dirichlet(r) && on_side[r].is_element(i))
-                ++n_dirichlet;
-            double weight;
-            if (is_dirichlet(s))
-              weight = 1. / n_dirichlet;
-            else
-              weight = n_dirichlet == 0 ? 1. : 0.; // a Dirichlet neighbour owns the corner
-            if (weight > 0)
-              wall_dofs[s].emplace_back(i, weight);
-          }
-      }
+    wall_dofs = wall_flux_dofs(dof_T, mesh, parameters.boundary);
   }
 
   template <int dim>
   void TemperatureSolver<dim>::make_constraints()
   {
-    constraints_T.clear();
-    constraints_T.reinit(relevant);
-    if (mesh.periodic_in_x())
-      DoFTools::make_periodicity_constraints(dof_T, static_cast<types::boundary_id>(Side::left),
-                                             static_cast<types::boundary_id>(Side::right), 0,
-                                             constraints_T);
-    for (unsigned int s = 0; s < n_sides; ++s)
-      {
-        if (mesh.periodic_in_x() && s < 2)
-          continue;
-        const SideCondition &c = parameters.boundary.sides[s];
-        if (c.temperature == SideCondition::Temperature::dirichlet)
-          VectorTools::interpolate_boundary_values(dof_T, static_cast<types::boundary_id>(s),
-                                                   Functions::ConstantFunction<dim>(c.wall_temperature),
-                                                   constraints_T);
-      }
-    constraints_T.close();
+    make_temperature_constraints(dof_T, mesh, parameters.boundary, constraints_T);
     constraints_T_hom.copy_from(homogeneous_copy(constraints_T));
   }
 
@@ -334,19 +289,7 @@ namespace dlmfd
   template <int dim>
   double TemperatureSolver<dim>::integral() const
   {
-    const QGauss<dim>   quadrature(2);
-    FEValues<dim>       values(fe, quadrature, update_values | update_JxW_values);
-    std::vector<double> T(quadrature.size());
-    double              sum = 0.;
-    for (const auto &cell : dof_T.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          values.reinit(cell);
-          values.get_function_values(T_current, T);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            sum += T[q] * values.JxW(q);
-        }
-    return Utilities::MPI::sum(sum, mesh.communicator());
+    return field_integral(dof_T, T_current);
   }
 
   template <int dim>
@@ -373,14 +316,8 @@ namespace dlmfd
   {
     if (!shift)
       shift = std::make_unique<CellShift<dim>>(dof_T, mesh.cell_size());
-    auto far_field = make_function<dim>(parameters.initial.fields.temperature, 1, "initial conditions/temperature");
-    for (auto *T : {&T_current, &T_previous})
-      {
-        shift->apply(*T, [&](const Point<dim> &x, unsigned int) { return far_field->value(x); });
-        T_owned = *T;
-        constraints_T.distribute(T_owned);
-        *T = T_owned;
-      }
+    shift_levels_up(*shift, {&T_current, &T_previous}, parameters.initial.fields.temperature, 1,
+                    "initial conditions/temperature", constraints_T, T_owned);
     T_new = T_current;
   }
 
@@ -424,25 +361,9 @@ namespace dlmfd
   template <int dim>
   std::vector<std::pair<double, double>> TemperatureSolver<dim>::local_wall_nusselt(const unsigned int side) const
   {
-    const auto residual = wall_residual();
-    std::map<types::global_dof_index, Point<dim>> points;
-    DoFTools::map_dofs_to_support_points(MappingQ1<dim>(), dof_T, points);
-    const double                           h     = mesh.cell_size();
-    const unsigned int                     along = side < 2 ? 1 : 0; // left/right run along y
-    std::vector<std::pair<double, double>> local;
-    for (const auto &[i, weight] : wall_dofs[side])
-      {
-        const double s     = points.at(i)[along];
-        const bool   end   = s < 0.5 * h || s > mesh.side_length(side) - 0.5 * h;
-        const double mass  = end ? h / 2 : h; // int_side phi_i ds
-        local.emplace_back(s, weight * residual[i] * parameters.physics.peclet / mass);
-      }
-    auto all = Utilities::MPI::gather(mesh.communicator(), local, 0);
-    std::vector<std::pair<double, double>> result;
-    for (const auto &part : all)
-      result.insert(result.end(), part.begin(), part.end());
-    std::sort(result.begin(), result.end());
-    return result;
+    auto residual = wall_residual();
+    residual *= parameters.physics.peclet;
+    return local_wall_values(dof_T, mesh, wall_dofs, side, residual);
   }
 
   template class TemperatureSolver<2>;

@@ -35,8 +35,8 @@ namespace dlmfd
   {}
 
   template <int dim>
-  void FieldOutput<dim>::write(const unsigned int step, const double time, const FlowSolver<dim> &flow,
-                               const TemperatureSolver<dim> &temperature)
+  void FieldOutput<dim>::write(const unsigned int step, const double time, const FlowDiscretisation<dim> &flow,
+                               const TemperatureDiscretisation<dim> &temperature)
   {
     DataOut<dim> data_out;
     data_out.attach_triangulation(flow.velocity_dof_handler().get_triangulation());

@@ -42,8 +42,8 @@ namespace dlmfd
     , comm(comm)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0 && parameters.output.verbose)
     , fluid_mesh(parameters.geometry, comm)
-    , flow_solver(fluid_mesh, this->parameters)
-    , temperature_solver(fluid_mesh, this->parameters)
+    , flow_solver(make_flow_discretisation(fluid_mesh, this->parameters))
+    , temperature_solver(make_temperature_discretisation(fluid_mesh, this->parameters))
     , timers(comm, timer_sink, TimerOutput::never, TimerOutput::wall_times)
   {}
 
@@ -54,8 +54,8 @@ namespace dlmfd
       return;
     {
       TimerOutput::Scope t(timers, "setup: fluid DoFs, matrices, AMG");
-      flow_solver.setup();
-      temperature_solver.setup();
+      flow_solver->setup();
+      temperature_solver->setup();
     }
 
     const auto &ic = parameters.initial.fields;
@@ -65,15 +65,15 @@ namespace dlmfd
     u0->set_time(0.);
     p0->set_time(0.);
     T0->set_time(0.);
-    flow_solver.set_initial_conditions(*u0, *p0);
-    temperature_solver.set_initial_conditions(*T0);
+    flow_solver->set_initial_conditions(*u0, *p0);
+    temperature_solver->set_initial_conditions(*T0);
     if (!parameters.particles.particles.empty())
       {
         static_assert(dim == 2, "particles are 2D");
         TimerOutput::Scope t(timers, "setup: Lagrangian meshes, point location, coupling");
-        coupling = std::make_unique<ParticleCoupling>(parameters, fluid_mesh, flow_solver, temperature_solver);
-        force_u  = flow_solver.make_force_vector();
-        force_T  = temperature_solver.make_force_vector();
+        coupling = std::make_unique<ParticleCoupling>(parameters, fluid_mesh, *flow_solver, *temperature_solver);
+        force_u  = flow_solver->make_force_vector();
+        force_T  = temperature_solver->make_force_vector();
       }
     is_set_up = true;
   }
@@ -82,14 +82,14 @@ namespace dlmfd
   std::vector<double> Simulation<dim>::statistics_row(const unsigned int step, const double time,
                                                       const double steady_residual) const
   {
-    const auto nusselt = temperature_solver.wall_nusselt_numbers();
+    const auto nusselt = temperature_solver->wall_nusselt_numbers();
     std::vector<double> row = {time,
                                static_cast<double>(step),
-                               flow_solver.kinetic_energy(),
-                               flow_solver.max_divergence(),
-                               static_cast<double>(flow_solver.last_velocity_iterations()),
-                               static_cast<double>(flow_solver.last_pressure_iterations()),
-                               static_cast<double>(temperature_solver.last_iterations()),
+                               flow_solver->kinetic_energy(),
+                               flow_solver->max_divergence(),
+                               static_cast<double>(flow_solver->last_velocity_iterations()),
+                               static_cast<double>(flow_solver->last_pressure_iterations()),
+                               static_cast<double>(temperature_solver->last_iterations()),
                                coupling ? static_cast<double>(coupling->rigidity().last().iterations) : 0.,
                                coupling ? coupling->rigidity().last().residual : 0.,
                                temperature_uzawa() ? static_cast<double>(temperature_uzawa()->iterations) : 0.,
@@ -108,11 +108,11 @@ namespace dlmfd
         T->set_time(time);
         const QGauss<dim> quadrature(3);
         Vector<float>     cellwise(fluid_mesh.triangulation().n_active_cells());
-        VectorTools::integrate_difference(flow_solver.velocity_dof_handler(), flow_solver.velocity(), *u,
+        VectorTools::integrate_difference(flow_solver->velocity_dof_handler(), flow_solver->velocity(), *u,
                                           cellwise, quadrature, VectorTools::L2_norm);
         row.push_back(VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise,
                                                         VectorTools::L2_norm));
-        VectorTools::integrate_difference(temperature_solver.dof_handler(), temperature_solver.temperature(),
+        VectorTools::integrate_difference(temperature_solver->dof_handler(), temperature_solver->temperature(),
                                           *T, cellwise, quadrature, VectorTools::L2_norm);
         row.push_back(VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise,
                                                         VectorTools::L2_norm));
@@ -120,7 +120,7 @@ namespace dlmfd
     if (coupling && coupling->has_solid_temperature())
       {
         const auto  &solid = *coupling->solid_temperature();
-        const double Tf    = temperature_solver.integral();
+        const double Tf    = temperature_solver->integral();
         row.push_back(Tf + solid.excess_heat_content());
         if (plate_system())
           {
@@ -177,8 +177,8 @@ namespace dlmfd
     std::ostringstream s;
     s << "step " << std::setw(7) << step << "  t = " << std::setw(10) << std::setprecision(6) << time
       << "  dt = " << parameters.time.time_step << "  it (u, p, T) = "
-      << flow_solver.last_velocity_iterations() << ", " << flow_solver.last_pressure_iterations()
-      << ", " << temperature_solver.last_iterations() << "  wall " << std::fixed
+      << flow_solver->last_velocity_iterations() << ", " << flow_solver->last_pressure_iterations()
+      << ", " << temperature_solver->last_iterations() << "  wall " << std::fixed
       << std::setprecision(1) << wall << " s  end in <= " << eta << " s";
     pcout << s.str() << std::endl;
   }
@@ -199,11 +199,11 @@ namespace dlmfd
 
     setup();
     pcout << "dlmfd: " << fluid_mesh.triangulation().n_global_active_cells() << " cells (h = "
-          << fluid_mesh.cell_size() << "), " << flow_solver.velocity_dof_handler().n_dofs()
-          << " velocity + " << flow_solver.pressure_dof_handler().n_dofs() << " pressure + "
-          << temperature_solver.dof_handler().n_dofs() << " temperature DoFs on "
+          << fluid_mesh.cell_size() << "), " << flow_solver->velocity_dof_handler().n_dofs()
+          << " velocity + " << flow_solver->pressure_dof_handler().n_dofs() << " pressure + "
+          << temperature_solver->dof_handler().n_dofs() << " temperature DoFs on "
           << Utilities::MPI::n_mpi_processes(comm) << " rank(s); "
-          << flow_solver.pressure_null_space().size() << " pressure null vector(s) filtered"
+          << flow_solver->n_pressure_null_vectors() << " pressure null vector(s) filtered"
           << std::endl;
     if (coupling)
       {
@@ -247,7 +247,7 @@ namespace dlmfd
     if (out.write_vtu)
       {
         field_output = std::make_unique<FieldOutput<dim>>(out.directory, "fluid", comm);
-        field_output->write(0, 0., flow_solver, temperature_solver);
+        field_output->write(0, 0., *flow_solver, *temperature_solver);
         if (coupling)
           coupling->write_meshes(out.directory, 0, 0.);
       }
@@ -272,7 +272,7 @@ namespace dlmfd
                                              ParticleParameters::SolidTemperatureScheme::coupled ?
                                            "fluid and solid temperature, coupled (63)-(65)" :
                                            "fluid and solid temperature, simple (66)-(67)");
-            temperature_solver.assemble_step(flow_solver.velocity_levels(), time);
+            temperature_solver->assemble_step(flow_solver->velocity_levels(), time);
             coupling->solid_temperature_step(time);
           }
         else
@@ -284,7 +284,7 @@ namespace dlmfd
                   force_T = 0.;
                   coupling->add_temperature_force(force_T); // lambda_T^n of (60)
                 }
-              temperature_solver.solve_step(flow_solver.velocity_levels(), time, coupling ? &force_T : nullptr);
+              temperature_solver->solve_step(flow_solver->velocity_levels(), time, coupling ? &force_T : nullptr);
             }
             if (coupling)
               {
@@ -299,17 +299,17 @@ namespace dlmfd
               force_u = 0.;
               coupling->add_velocity_force(force_u); // lambda^n of (49)
             }
-          flow_solver.solve_step(temperature_solver.levels(), time, coupling ? &force_u : nullptr);
+          flow_solver->solve_step(temperature_solver->levels(), time, coupling ? &force_u : nullptr);
         }
         if (coupling)
           {
             TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
-            coupling->enforce_rigidity(dt, time, temperature_solver.levels());
+            coupling->enforce_rigidity(dt, time, temperature_solver->levels());
           }
 
-        const double change_u = relative_change(flow_solver.new_velocity(), flow_solver.velocity(), scratch[0], scratch[1]);
+        const double change_u = relative_change(flow_solver->new_velocity(), flow_solver->velocity(), scratch[0], scratch[1]);
         const double change_T =
-          relative_change(temperature_solver.new_temperature(), temperature_solver.temperature(), scratch[2], scratch[3]);
+          relative_change(temperature_solver->new_temperature(), temperature_solver->temperature(), scratch[2], scratch[3]);
         const double change_multiplier =
           coupling && coupling->has_solid_temperature() ? coupling->solid_temperature()->multiplier_change() : 0.;
         const double steady_residual = std::max({change_u, change_T, change_multiplier}) / dt;
@@ -317,8 +317,8 @@ namespace dlmfd
           throw RunError("the solution is not finite (NaN or Inf) at step " + std::to_string(step) +
                          ", t = " + std::to_string(time) + "; the run is unstable (reduce the time step?)");
 
-        flow_solver.advance();
-        temperature_solver.advance();
+        flow_solver->advance();
+        temperature_solver->advance();
         if (coupling && coupling->has_solid_temperature())
           coupling->advance_solid_temperature();
         if (coupling)
@@ -339,7 +339,7 @@ namespace dlmfd
             for (unsigned int c = 0; c < columns.size(); ++c)
               summary.last[columns[c]] = row[c];
             if (field_output)
-              field_output->write(step, time, flow_solver, temperature_solver);
+              field_output->write(step, time, *flow_solver, *temperature_solver);
             if (coupling)
               {
                 write_particle_rows(step, time);
@@ -408,8 +408,8 @@ namespace dlmfd
     if (lowest >= height)
       return;
     const double h = fluid_mesh.cell_size();
-    flow_solver.shift_up_one_cell();
-    temperature_solver.shift_up_one_cell();
+    flow_solver->shift_up_one_cell();
+    temperature_solver->shift_up_one_cell();
     coupling->shift_up(h);
   }
 
@@ -417,8 +417,8 @@ namespace dlmfd
   void Simulation<dim>::write_wall_nusselt() const
   {
     // local Nusselt numbers along the left and right walls (same nodes in y)
-    const auto left  = temperature_solver.local_wall_nusselt(static_cast<unsigned int>(Side::left));
-    const auto right = temperature_solver.local_wall_nusselt(static_cast<unsigned int>(Side::right));
+    const auto left  = temperature_solver->local_wall_nusselt(static_cast<unsigned int>(Side::left));
+    const auto right = temperature_solver->local_wall_nusselt(static_cast<unsigned int>(Side::right));
     if (Utilities::MPI::this_mpi_process(comm) != 0 || left.empty() || left.size() != right.size())
       return;
     CsvTable table(parameters.output.directory + "/wall_nusselt.csv", {"y", "Nu_left", "Nu_right"}, comm);

@@ -52,8 +52,8 @@ int main(int argc, char **argv)
             "output/output directory=run", "output/verbose=false"});
     Simulation<2> simulation(p, comm);
     simulation.setup();
-    auto &flow        = const_cast<FlowSolver<2> &>(simulation.flow());
-    auto &temperature = const_cast<TemperatureSolver<2> &>(simulation.temperature());
+    auto &flow        = const_cast<FlowDiscretisation<2> &>(simulation.flow());
+    auto &temperature = const_cast<TemperatureDiscretisation<2> &>(simulation.temperature());
     flow.shift_up_one_cell();
     temperature.shift_up_one_cell();
     const double h = simulation.mesh().cell_size();

@@ -268,7 +268,8 @@ namespace dlmfd
   {
     enum class Discretisation
     {
-      finite_element
+      finite_element,
+      finite_difference
     };
     Discretisation discretisation = Discretisation::finite_element;
 

@@ -11,8 +11,8 @@
 // constraints (spreading a multiplier into a right-hand side, C lambda).
 #pragma once
 
-#include <dlmfd/fe/fluid_field.h>
-#include <dlmfd/fe/uniform_cell_locator.h>
+#include <dlmfd/mesh/fluid_field.h>
+#include <dlmfd/mesh/uniform_cell_locator.h>
 #include <dlmfd/particles/multiplier_support.h>
 
 #include <deal.II/lac/vector.h>

@@ -12,10 +12,10 @@
 
 #include <dlmfd/coupling/multiplier_constraint.h>
 #include <dlmfd/coupling/solid_temperature.h>
-#include <dlmfd/fe/field_levels.h>
-#include <dlmfd/fe/flow_solver.h>
-#include <dlmfd/fe/temperature_solver.h>
-#include <dlmfd/fe/uniform_cell_locator.h>
+#include <dlmfd/mesh/field_levels.h>
+#include <dlmfd/core/discretisation.h>
+#include <dlmfd/mesh/fluid_mesh.h>
+#include <dlmfd/mesh/uniform_cell_locator.h>
 #include <dlmfd/particles/collocation_elements.h>
 #include <dlmfd/particles/lagrangian_mesh.h>
 #include <dlmfd/particles/particle.h>
@@ -28,8 +28,8 @@ namespace dlmfd
   class ParticleCoupling
   {
   public:
-    ParticleCoupling(const Parameters &parameters, const FluidMesh<2> &mesh, FlowSolver<2> &flow,
-                     TemperatureSolver<2> &temperature);
+    ParticleCoupling(const Parameters &parameters, const FluidMesh<2> &mesh, FlowDiscretisation<2> &flow,
+                     TemperatureDiscretisation<2> &temperature);
 
     bool has_thermal_multiplier() const { return thermal != nullptr; }
 

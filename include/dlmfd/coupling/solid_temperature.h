@@ -34,7 +34,8 @@
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/coupling/coupling_operator.h>
 #include <dlmfd/coupling/multiplier_constraint.h>
-#include <dlmfd/fe/temperature_solver.h>
+#include <dlmfd/core/discretisation.h>
+#include <dlmfd/mesh/fluid_mesh.h>
 #include <dlmfd/particles/lagrangian_mesh.h>
 
 #include <deal.II/base/function.h>
@@ -52,7 +53,7 @@ namespace dlmfd
   {
   public:
     SolidTemperature(const std::vector<Particle> &particles, const Parameters &parameters, double h,
-                     TemperatureSolver<2> &fluid_temperature, const UniformCellLocator<2> &locator, MPI_Comm comm);
+                     TemperatureDiscretisation<2> &fluid_temperature, const UniformCellLocator<2> &locator, MPI_Comm comm);
 
     /// The mesh follows the particles; the coupling is re-located.
     void move(const std::vector<Particle> &particles);
@@ -120,7 +121,7 @@ namespace dlmfd
     void apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const;
 
     const Parameters            &parameters;
-    TemperatureSolver<2>        &fluid;
+    TemperatureDiscretisation<2> &fluid;
     FluidField<2>                field;
     const UniformCellLocator<2> &locator;
     MPI_Comm                     comm;

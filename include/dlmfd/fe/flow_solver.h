@@ -12,12 +12,13 @@
 // projected out of its right-hand side and solution.
 #pragma once
 
+#include <dlmfd/core/discretisation.h>
 #include <dlmfd/core/parameters.h>
-#include <dlmfd/fe/fluid_field.h>
-#include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/mesh/fluid_field.h>
+#include <dlmfd/mesh/fluid_mesh.h>
 #include <dlmfd/fe/linear_solve.h>
-#include <dlmfd/fe/cell_shift.h>
-#include <dlmfd/fe/field_levels.h>
+#include <dlmfd/mesh/cell_shift.h>
+#include <dlmfd/mesh/field_levels.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -33,17 +34,17 @@
 namespace dlmfd
 {
   template <int dim>
-  class FlowSolver
+  class FlowSolver : public FlowDiscretisation<dim>
   {
   public:
     FlowSolver(const FluidMesh<dim> &mesh, const Parameters &parameters);
 
     /// Distributes DoFs, builds constraints and the time-independent
     /// matrices (mass, viscous, divergence, pressure Poisson) once.
-    void setup();
+    void setup() override;
 
     /// Interpolates the initial velocity; p^0 = 0 unless given.
-    void set_initial_conditions(const Function<dim> &velocity, const Function<dim> &pressure);
+    void set_initial_conditions(const Function<dim> &velocity, const Function<dim> &pressure) override;
 
     /// One fluid sub-problem from t^n to t^{n+1} = time: viscous step (54),
     /// projection (55)-(56), pressure update (57). The temperature levels n
@@ -52,35 +53,35 @@ namespace dlmfd
     /// result is held as the new solution until advance() makes it the
     /// current level; a multiplier constraint may correct it before.
     void solve_step(const FieldLevels<dim> &temperature, double time,
-                    const TrilinosWrappers::MPI::Vector *multiplier_force = nullptr);
+                    const TrilinosWrappers::MPI::Vector *multiplier_force = nullptr) override;
 
     /// The velocity as a field a multiplier constraint acts on (51).
-    FluidField<dim> multiplier_field();
+    FluidField<dim> multiplier_field() override;
     /// A zero non-ghosted velocity vector (for multiplier forces).
-    TrilinosWrappers::MPI::Vector make_force_vector() const;
+    TrilinosWrappers::MPI::Vector make_force_vector() const override;
 
     /// Makes the last computed solution the current time level.
-    void advance();
+    void advance() override;
     /// Shifts the levels n and n-1 up by one cell (Section 4.2); the bottom
     /// row takes the initial condition as the far field.
-    void shift_up_one_cell();
+    void shift_up_one_cell() override;
 
-    const DoFHandler<dim> &velocity_dof_handler() const { return dof_u; }
-    const DoFHandler<dim> &pressure_dof_handler() const { return dof_p; }
+    const DoFHandler<dim> &velocity_dof_handler() const override { return dof_u; }
+    const DoFHandler<dim> &pressure_dof_handler() const override { return dof_p; }
     /// Velocity at the current level n and the previous level n-1 (ghosted).
-    FieldLevels<dim> velocity_levels() const { return {&dof_u, &u_current, &u_previous}; }
-    const TrilinosWrappers::MPI::Vector &velocity() const { return u_current; }
-    const TrilinosWrappers::MPI::Vector &pressure() const { return p_current; }
+    FieldLevels<dim> velocity_levels() const override { return {&dof_u, &u_current, &u_previous}; }
+    const TrilinosWrappers::MPI::Vector &velocity() const override { return u_current; }
+    const TrilinosWrappers::MPI::Vector &pressure() const override { return p_current; }
     /// The solution of the last solve_step() (not yet advanced).
-    const TrilinosWrappers::MPI::Vector &new_velocity() const { return u_new; }
+    const TrilinosWrappers::MPI::Vector &new_velocity() const override { return u_new; }
 
     /// 1/2 int |u|^2 of the current level.
-    double kinetic_energy() const;
+    double kinetic_energy() const override;
     /// max over cells of |int_K div u| / |K| for the current level.
-    double max_divergence() const;
+    double max_divergence() const override;
 
-    unsigned int last_velocity_iterations() const { return velocity_iterations; }
-    unsigned int last_pressure_iterations() const { return pressure_iterations; }
+    unsigned int last_velocity_iterations() const override { return velocity_iterations; }
+    unsigned int last_pressure_iterations() const override { return pressure_iterations; }
 
     // The assembled operators, for the operator-identity tests.
     const TrilinosWrappers::SparseMatrix &mass_matrix() const { return mass; }
@@ -91,6 +92,7 @@ namespace dlmfd
     const AffineConstraints<double>      &velocity_constraints() const { return constraints_u; }
     /// Orthonormal pressure null vectors that are filtered (constant, checkerboard).
     const std::vector<TrilinosWrappers::MPI::Vector> &pressure_null_space() const { return null_space; }
+    unsigned int n_pressure_null_vectors() const override { return null_space.size(); }
 
   private:
     void make_constraints();

@@ -11,12 +11,14 @@
 // the wall Nusselt numbers balance to round-off at a steady state.
 #pragma once
 
+#include <dlmfd/core/discretisation.h>
 #include <dlmfd/core/parameters.h>
-#include <dlmfd/fe/fluid_field.h>
-#include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/mesh/field_layout.h>
+#include <dlmfd/mesh/fluid_field.h>
+#include <dlmfd/mesh/fluid_mesh.h>
 #include <dlmfd/fe/linear_solve.h>
-#include <dlmfd/fe/cell_shift.h>
-#include <dlmfd/fe/field_levels.h>
+#include <dlmfd/mesh/cell_shift.h>
+#include <dlmfd/mesh/field_levels.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -33,67 +35,67 @@
 namespace dlmfd
 {
   template <int dim>
-  class TemperatureSolver
+  class TemperatureSolver : public TemperatureDiscretisation<dim>
   {
   public:
     TemperatureSolver(const FluidMesh<dim> &mesh, const Parameters &parameters);
 
-    void setup();
-    void set_initial_conditions(const Function<dim> &temperature);
+    void setup() override;
+    void set_initial_conditions(const Function<dim> &temperature) override;
 
     /// (60) from t^n to t^{n+1} = time with the velocity levels n and n-1;
     /// @p multiplier_force (condensed, may be null) is the old multiplier's
     /// int lambda_T^n Y of (60).
     void solve_step(const FieldLevels<dim> &velocity, double time,
-                    const TrilinosWrappers::MPI::Vector *multiplier_force = nullptr);
+                    const TrilinosWrappers::MPI::Vector *multiplier_force = nullptr) override;
 
     /// The pieces of solve_step for the solid-temperature schemes (63) and
     /// (66), whose multiplier term int lambda_T Y enters as is:
     /// assemble_step() builds the right-hand side of (60) without it,
     /// solve_assembled() adds @p force (condensed, may be null) and solves
     /// for new_temperature().
-    void assemble_step(const FieldLevels<dim> &velocity, double time);
-    void solve_assembled(const TrilinosWrappers::MPI::Vector *force, double time);
+    void assemble_step(const FieldLevels<dim> &velocity, double time) override;
+    void solve_assembled(const TrilinosWrappers::MPI::Vector *force, double time) override;
     /// (M/dt + theta A/Pe) x = f with homogeneous wall values: the response of
     /// (63) to a change of the multiplier force f (condensed). x is owned;
     /// its initial value is the first guess. Returns the CG iterations.
     unsigned int solve_homogeneous(const TrilinosWrappers::MPI::Vector &f, TrilinosWrappers::MPI::Vector &x,
-                                   double relative_tolerance, double time) const;
+                                   double relative_tolerance, double time) const override;
     /// f := M M_L^-1 f: an explicit multiplier force in the form that keeps
     /// the fluid's response dt M_L^-1 f as in the multiplier step (61).
-    void make_mass_consistent(TrilinosWrappers::MPI::Vector &f);
+    void make_mass_consistent(TrilinosWrappers::MPI::Vector &f) override;
     /// Counts @p force (condensed) in the wall heat fluxes of the last step,
     /// for a multiplier force added to the solution after solve_assembled().
-    void add_to_flux_balance(const TrilinosWrappers::MPI::Vector &force);
+    void add_to_flux_balance(const TrilinosWrappers::MPI::Vector &force) override;
 
     /// The temperature as a field a multiplier constraint acts on (61).
-    FluidField<dim> multiplier_field();
-    TrilinosWrappers::MPI::Vector make_force_vector() const;
+    FluidField<dim> multiplier_field() override;
+    TrilinosWrappers::MPI::Vector make_force_vector() const override;
     /// Makes the last computed solution the current time level.
-    void advance();
+    void advance() override;
     /// Shifts the levels n and n-1 up by one cell (Section 4.2); the bottom
     /// row takes the initial condition as the far field.
-    void shift_up_one_cell();
+    void shift_up_one_cell() override;
 
-    const DoFHandler<dim> &dof_handler() const { return dof_T; }
-    FieldLevels<dim>       levels() const { return {&dof_T, &T_current, &T_previous}; }
-    const TrilinosWrappers::MPI::Vector &temperature() const { return T_current; }
-    const TrilinosWrappers::MPI::Vector &new_temperature() const { return T_new; }
-    unsigned int last_iterations() const { return iterations; }
+    const DoFHandler<dim> &dof_handler() const override { return dof_T; }
+    FieldLevels<dim>       levels() const override { return {&dof_T, &T_current, &T_previous}; }
+    const TrilinosWrappers::MPI::Vector &temperature() const override { return T_current; }
+    const TrilinosWrappers::MPI::Vector &new_temperature() const override { return T_new; }
+    unsigned int last_iterations() const override { return iterations; }
     /// int_Omega T of the current level.
-    double integral() const;
+    double integral() const override;
 
     /// Mean heat flux into the fluid through each side (in units of
     /// k_f (T_m - T_0)/L_c: the wall Nusselt number, positive on a heating
     /// wall) over the last step, from the residual of (60) at the wall nodes.
     /// A node on two Dirichlet walls counts half to each; adiabatic walls and
     /// periodic sides give zero up to round-off.
-    std::array<double, n_sides> wall_nusselt_numbers() const;
+    std::array<double, n_sides> wall_nusselt_numbers() const override;
 
     /// The local Nusselt number at the nodes of side @p side, (coordinate
     /// along the side, Nu), sorted, gathered on rank 0 (empty elsewhere):
     /// the nodal residual over int phi_i ds.
-    std::vector<std::pair<double, double>> local_wall_nusselt(unsigned int side) const;
+    std::vector<std::pair<double, double>> local_wall_nusselt(unsigned int side) const override;
 
     const TrilinosWrappers::SparseMatrix &mass_matrix() const { return mass; }
     const TrilinosWrappers::SparseMatrix &stiffness_matrix() const { return stiffness; }
@@ -125,7 +127,7 @@ namespace dlmfd
 
     /// For every side, the locally owned DoFs on it with the weight they
     /// count with in that side's heat flux.
-    std::array<std::vector<std::pair<types::global_dof_index, double>>, n_sides> wall_dofs;
+    WallDofs wall_dofs;
 
     std::unique_ptr<FunctionParser<dim>> heat_source;
     std::unique_ptr<CellShift<dim>>      shift;

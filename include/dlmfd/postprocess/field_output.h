@@ -3,8 +3,7 @@
 // is rewritten after every step so that it is valid whenever the run stops.
 #pragma once
 
-#include <dlmfd/fe/flow_solver.h>
-#include <dlmfd/fe/temperature_solver.h>
+#include <dlmfd/core/discretisation.h>
 
 #include <string>
 #include <utility>
@@ -18,8 +17,8 @@ namespace dlmfd
   public:
     FieldOutput(const std::string &directory, const std::string &basename, MPI_Comm comm);
 
-    void write(unsigned int step, double time, const FlowSolver<dim> &flow,
-               const TemperatureSolver<dim> &temperature);
+    void write(unsigned int step, double time, const FlowDiscretisation<dim> &flow,
+               const TemperatureDiscretisation<dim> &temperature);
 
   private:
     std::string                               directory, basename;

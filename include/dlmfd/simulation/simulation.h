@@ -5,9 +5,9 @@
 
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/coupling/particle_coupling.h>
-#include <dlmfd/fe/flow_solver.h>
-#include <dlmfd/fe/fluid_mesh.h>
-#include <dlmfd/fe/temperature_solver.h>
+#include <dlmfd/core/discretisation.h>
+#include <dlmfd/simulation/discretisation_factory.h>
+#include <dlmfd/mesh/fluid_mesh.h>
 #include <dlmfd/postprocess/csv_table.h>
 #include <dlmfd/postprocess/field_output.h>
 
@@ -40,8 +40,8 @@ namespace dlmfd
     /// failure (after the output written so far has been closed validly).
     RunSummary run();
 
-    const FlowSolver<dim>        &flow() const { return flow_solver; }
-    const TemperatureSolver<dim> &temperature() const { return temperature_solver; }
+    const FlowDiscretisation<dim>        &flow() const { return *flow_solver; }
+    const TemperatureDiscretisation<dim> &temperature() const { return *temperature_solver; }
     const FluidMesh<dim>         &mesh() const { return fluid_mesh; }
     const ParticleCoupling       *particle_coupling() const { return coupling.get(); }
 
@@ -65,8 +65,9 @@ namespace dlmfd
     ConditionalOStream pcout;
 
     FluidMesh<dim>         fluid_mesh;
-    FlowSolver<dim>        flow_solver;
-    TemperatureSolver<dim> temperature_solver;
+    // the discretisation chosen in the prm (fe/ or fd/)
+    std::unique_ptr<FlowDiscretisation<dim>>        flow_solver;
+    std::unique_ptr<TemperatureDiscretisation<dim>> temperature_solver;
 
     std::unique_ptr<ParticleCoupling> coupling; // null without particles
     TrilinosWrappers::MPI::Vector     force_u, force_T;

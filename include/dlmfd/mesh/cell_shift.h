@@ -8,9 +8,11 @@
 
 #include <deal.II/base/point.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace dlmfd
@@ -38,4 +40,13 @@ namespace dlmfd
     std::vector<Move> moves;
     IndexSet          owned;
   };
+
+  /// The channel shift of a nodal field's time levels (ghosted vectors):
+  /// each shifted up one cell, the bottom row from the initial condition
+  /// @p far_field (the expression of the prm entry @p entry), the wall and
+  /// periodic constraints re-applied; @p scratch is an owned vector.
+  template <int dim>
+  void shift_levels_up(const CellShift<dim> &shift, const std::vector<TrilinosWrappers::MPI::Vector *> &levels,
+                       const std::string &far_field, unsigned int n_components, const std::string &entry,
+                       const AffineConstraints<double> &constraints, TrilinosWrappers::MPI::Vector &scratch);
 } // namespace dlmfd

@@ -1,5 +1,5 @@
 #include <dlmfd/core/input_error.h>
-#include <dlmfd/fe/uniform_cell_locator.h>
+#include <dlmfd/mesh/uniform_cell_locator.h>
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 // two ranks' cells (an r-tree search could report the cell on either side).
 #pragma once
 
-#include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/mesh/fluid_mesh.h>
 
 #include <optional>
 #include <vector>

@@ -1,5 +1,6 @@
+#include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
-#include <dlmfd/fe/cell_shift.h>
+#include <dlmfd/mesh/cell_shift.h>
 
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/component_mask.h>
@@ -62,4 +63,23 @@ namespace dlmfd
   }
 
   template class CellShift<2>;
+
+  template <int dim>
+  void shift_levels_up(const CellShift<dim> &shift, const std::vector<TrilinosWrappers::MPI::Vector *> &levels,
+                       const std::string &far_field, const unsigned int n_components, const std::string &entry,
+                       const AffineConstraints<double> &constraints, TrilinosWrappers::MPI::Vector &scratch)
+  {
+    auto f = make_function<dim>(far_field, n_components, entry);
+    for (auto *v : levels)
+      {
+        shift.apply(*v, [&](const Point<dim> &x, const unsigned int c) { return f->value(x, c); });
+        scratch = *v;
+        constraints.distribute(scratch);
+        *v = scratch;
+      }
+  }
+
+  template void shift_levels_up(const CellShift<2> &, const std::vector<TrilinosWrappers::MPI::Vector *> &,
+                                const std::string &, unsigned int, const std::string &,
+                                const AffineConstraints<double> &, TrilinosWrappers::MPI::Vector &);
 } // namespace dlmfd

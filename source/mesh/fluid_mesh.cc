@@ -1,4 +1,4 @@
-#include <dlmfd/fe/fluid_mesh.h>
+#include <dlmfd/mesh/fluid_mesh.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/grid/grid_generator.h>

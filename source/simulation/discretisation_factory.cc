@@ -1,0 +1,25 @@
+#include <dlmfd/fd/fd_flow.h>
+#include <dlmfd/fd/fd_temperature.h>
+#include <dlmfd/fe/flow_solver.h>
+#include <dlmfd/fe/temperature_solver.h>
+#include <dlmfd/simulation/discretisation_factory.h>
+
+namespace dlmfd
+{
+  template <>
+  std::unique_ptr<FlowDiscretisation<2>> make_flow_discretisation(const FluidMesh<2> &mesh, const Parameters &parameters)
+  {
+    if (parameters.discretisation == Parameters::Discretisation::finite_difference)
+      return std::make_unique<fd::FiniteDifferenceFlow>(mesh, parameters);
+    return std::make_unique<FlowSolver<2>>(mesh, parameters);
+  }
+
+  template <>
+  std::unique_ptr<TemperatureDiscretisation<2>> make_temperature_discretisation(const FluidMesh<2> &mesh,
+                                                                                const Parameters   &parameters)
+  {
+    if (parameters.discretisation == Parameters::Discretisation::finite_difference)
+      return std::make_unique<fd::FiniteDifferenceTemperature>(mesh, parameters);
+    return std::make_unique<TemperatureSolver<2>>(mesh, parameters);
+  }
+} // namespace dlmfd
