@@ -2,20 +2,38 @@
 
 namespace dlmfd::fd
 {
-  void laplacian(const StructuredGrid &grid, const FieldLayout &layout, const std::vector<double> &f,
-                 std::vector<double> &result)
+  void second_difference_x(const StructuredGrid &grid, const FieldLayout &layout, const std::vector<double> &f,
+                           std::vector<double> &result)
   {
     const double inv_h2 = 1. / (grid.h() * grid.h());
     result.assign(grid.n_nodes(), 0.);
     for (unsigned int j = 0; j <= grid.ny(); ++j)
       for (unsigned int i = 0; i <= grid.nx(); ++i)
-        {
-          const double c  = f[grid.node(i, j)];
-          const double xx = f[grid.node(layout.x.below(i), j)] - 2. * c + f[grid.node(layout.x.above(i), j)];
-          const double yy = f[grid.node(i, layout.y.below(j))] - 2. * c + f[grid.node(i, layout.y.above(j))];
-          result[grid.node(i, j)] = (xx + yy) * inv_h2;
-        }
+        result[grid.node(i, j)] = (f[grid.node(layout.x.below(i), j)] - 2. * f[grid.node(i, j)] +
+                                   f[grid.node(layout.x.above(i), j)]) * inv_h2;
     grid.update_periodic_images(result);
+  }
+
+  void second_difference_y(const StructuredGrid &grid, const FieldLayout &layout, const std::vector<double> &f,
+                           std::vector<double> &result)
+  {
+    const double inv_h2 = 1. / (grid.h() * grid.h());
+    result.assign(grid.n_nodes(), 0.);
+    for (unsigned int j = 0; j <= grid.ny(); ++j)
+      for (unsigned int i = 0; i <= grid.nx(); ++i)
+        result[grid.node(i, j)] = (f[grid.node(i, layout.y.below(j))] - 2. * f[grid.node(i, j)] +
+                                   f[grid.node(i, layout.y.above(j))]) * inv_h2;
+    grid.update_periodic_images(result);
+  }
+
+  void laplacian(const StructuredGrid &grid, const FieldLayout &layout, const std::vector<double> &f,
+                 std::vector<double> &result)
+  {
+    std::vector<double> yy;
+    second_difference_x(grid, layout, f, result);
+    second_difference_y(grid, layout, f, yy);
+    for (unsigned int k = 0; k < result.size(); ++k)
+      result[k] += yy[k];
   }
 
   void convection(const StructuredGrid &grid, const FieldLayout &layout, const std::vector<double> &ux,

@@ -1,3 +1,4 @@
+#include <dlmfd/core/input_error.h>
 #include <dlmfd/fd/fd_flow.h>
 #include <dlmfd/fd/fd_temperature.h>
 #include <dlmfd/fe/flow_solver.h>
@@ -6,11 +7,25 @@
 
 namespace dlmfd
 {
+  namespace
+  {
+    void check_serial(const FluidMesh<2> &mesh)
+    {
+      if (Utilities::MPI::n_mpi_processes(mesh.communicator()) != 1)
+        throw InputError("entry <discretisation>: finite difference runs on one MPI rank (the paper's serial "
+                         "scheme), not on " + std::to_string(Utilities::MPI::n_mpi_processes(mesh.communicator())) +
+                         "; run it without mpirun or with -np 1");
+    }
+  } // namespace
+
   template <>
   std::unique_ptr<FlowDiscretisation<2>> make_flow_discretisation(const FluidMesh<2> &mesh, const Parameters &parameters)
   {
     if (parameters.discretisation == Parameters::Discretisation::finite_difference)
-      return std::make_unique<fd::FiniteDifferenceFlow>(mesh, parameters);
+      {
+        check_serial(mesh);
+        return std::make_unique<fd::FiniteDifferenceFlow>(mesh, parameters);
+      }
     return std::make_unique<FlowSolver<2>>(mesh, parameters);
   }
 

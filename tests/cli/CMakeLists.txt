@@ -62,3 +62,12 @@ dlmfd_cli_error_test(simple_scheme_unstable "simple is unstable|rho_r c_pr - 1 =
 add_test(NAME cli.solid_output
   COMMAND bash -c "rm -rf out_solid && $<TARGET_FILE:dlmfd> --set 'geometry/cells per unit length=8' --set 'time/end time=0.04' --set 'time/output interval=2' --set 'output/write vtu=true' --set 'output/output directory=out_solid' ${_dir}/../../prm/catalyst_particle.prm > /dev/null && for f in particle_solids.pvd particle_solids_000004.vtu particles.csv statistics.csv; do test -s out_solid/$f || { echo missing out_solid/$f; exit 1; }; done && grep -q heat_content out_solid/statistics.csv"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# the finite-difference path: serial only, and its temperature step is Crank-Nicolson ADI
+add_test(NAME cli.fd_needs_one_rank
+  COMMAND bash ${_expect} ${DEAL_II_MPIEXEC} "entry <discretisation>|one MPI rank|not on 2" -- -q -np 2 $<TARGET_FILE:dlmfd>
+    --set "discretisation=finite difference" --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/fd_two_ranks"
+    ${_dir}/../../prm/heated_cavity_ra1e3.prm)
+set_tests_properties(cli.fd_needs_one_rank PROPERTIES PROCESSORS 2)
+dlmfd_cli_error_test(fd_temperature_theta "heated_cavity_ra1e3.prm|finite element/temperature theta|ADI Crank-Nicolson|0.5"
+  --set "discretisation=finite difference" --set "finite element/temperature theta=1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)

@@ -12,6 +12,12 @@
 
 namespace dlmfd::fd
 {
+  /// delta_xx f, delta_yy f at every node (reflected stencils on walls).
+  void second_difference_x(const StructuredGrid &grid, const FieldLayout &layout, const std::vector<double> &f,
+                           std::vector<double> &result);
+  void second_difference_y(const StructuredGrid &grid, const FieldLayout &layout, const std::vector<double> &f,
+                           std::vector<double> &result);
+
   /// (delta_xx + delta_yy) f at every node (reflected stencils on walls).
   void laplacian(const StructuredGrid &grid, const FieldLayout &layout, const std::vector<double> &f,
                  std::vector<double> &result);
