@@ -15,7 +15,7 @@ if os.path.exists(dilute):
     rows = list(csv.DictReader(open(dilute)))
     k = [0.1 + 0.05 * i for i in range(800)]
     ax_c.plot(k, [2 * (x - 1) / (x + 1) for x in k], "k-", lw=1, label="dilute limit 2(k_r - 1)/(k_r + 1)")
-    for mesh, marker in (("coarse", "o"), ("fine", "s")):
+    for mesh, marker in (("coarse", "o"), ("fine", "s"), ("coarse-fd", "x"), ("fine-fd", "+")):
         sel = [r for r in rows if r["mesh"] == mesh]
         if sel:
             ax_c.plot([float(r["k_r"]) for r in sel], [float(r["c"]) for r in sel], marker, mfc="none",
@@ -32,7 +32,7 @@ if os.path.exists(square):
         return 1 - 2 * phi / (T + phi - 0.305827 * phi**4 * T / (T * T - 1.402958 * phi**8) - 0.013362 * phi**8 / T)
     p = [0.005 * i for i in range(0, 141)]
     ax_k.plot(p, [perrins(x) for x in p], "k-", lw=1, label="Perrins et al. (1979)")
-    for mesh, marker in (("coarse", "o"), ("fine", "s")):
+    for mesh, marker in (("coarse", "o"), ("fine", "s"), ("coarse-fd", "x"), ("fine-fd", "+")):
         sel = [r for r in rows if r["mesh"] == mesh]
         if sel:
             ax_k.plot([float(r["phi"]) for r in sel], [float(r["k_e"]) for r in sel], marker, mfc="none",

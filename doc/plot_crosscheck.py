@@ -29,8 +29,23 @@ if "particles" in any_run:
             series.append(("particles", c))
 if not series:
     series = [("statistics", "kinetic_energy")]
-fig, axes = plt.subplots(1, len(series), figsize=(5 * len(series), 4), squeeze=False)
+fig, axes = plt.subplots(2, len(series), figsize=(5 * len(series), 7.5), squeeze=False)
 style = {"fd": "-", "fe-lumped": ":", "fe": "--"}
+for ax, (table, column) in zip(axes[1], series):
+    # the differences FD - FE at the output steps both runs have
+    for (n, v), tables in sorted(runs.items()):
+        if v == "fd" or table not in tables or (n, "fd") not in runs:
+            continue
+        fd = {(r["time"], r.get("particle", "0")): float(r[column]) for r in runs[(n, "fd")][table]}
+        pairs = [(float(r["time"]), abs(fd[(r["time"], r.get("particle", "0"))] - float(r[column])))
+                 for r in tables[table] if (r["time"], r.get("particle", "0")) in fd]
+        pairs = [(t, d) for t, d in pairs if d > 0]
+        if pairs:
+            ax.semilogy([t for t, _ in pairs], [d for _, d in pairs], style[v], label="|FD - %s|, h = 1/%d" % (v, n))
+    ax.set_xlabel("t")
+    ax.set_ylabel("difference")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
 for ax, (table, column) in zip(axes[0], series):
     for (n, v), tables in sorted(runs.items()):
         if table not in tables:

@@ -200,6 +200,10 @@ namespace dlmfd::fd
     std::vector<double>           r(g.n_nodes());
     for (unsigned int k = 0; k < g.n_nodes(); ++k)
       r[k] = nodal_area[k] * ((T_new_values[k] - T[k]) / dt - 0.5 * kappa * (lap_new[k] + lap_old[k]) - forcing[k]);
+    // a periodic image is the same node as its master, whose residual counts the whole node
+    if (g.periodic())
+      for (unsigned int j = 0; j <= g.ny(); ++j)
+        r[g.node(g.nx(), j)] = 0.;
     g.scatter(r, 0, residual);
     residual -= flux_force;
     return residual;

@@ -4,6 +4,9 @@
 // (59), O(dt^2) per step, and nothing at a steady state) and against the
 // genuine FE method (Gauss, consistent mass: discretisation error).
 // - heated cavity, Ra = 1e3, 16^2, to the steady state: Nu_left;
+// - periodic Couette flow with conduction (an exact solution, Nu = 2 on
+//   both plates), 16 x 8, to the steady state: the plate heat fluxes of a
+//   periodic cell (the periodic image node counts once) and the L2 errors;
 // - settling cylinder (h = a/4, t = 0.5): U_y and y of the particle;
 // - catalyst particle (h = 1/8, t = 1), coupled and simple schemes: U_y,
 //   the mean solid temperature and the heat content.
@@ -76,6 +79,24 @@ int main(int argc, char **argv)
     out << "  FD Nu_right = -Nu_left to 1e-6: "
         << dlmfd_tests::yes_no(relative(-fd.summary.last.at("Nu_right"), nu) < 1e-6) << std::endl;
     out << "  FD max div u < 1e-10: " << dlmfd_tests::yes_no(fd.summary.last.at("max_div_u") < 1e-10) << std::endl;
+  }
+  {
+    const std::vector<std::string> o = {};
+    const auto fd = run("prm/couette_conduction_periodic.prm", o, "fd", comm);
+    const auto fl = run("prm/couette_conduction_periodic.prm", o, "fe-lumped", comm);
+    const double nb = fd.summary.last.at("Nu_bottom"), nt = fd.summary.last.at("Nu_top");
+    out << "periodic Couette with conduction, 16 x 8: steady FD " << fd.summary.steady
+        << ", Nu_bottom FD = " << dlmfd_tests::digits(nb, 6) << ", FE-lumped = "
+        << dlmfd_tests::digits(fl.summary.last.at("Nu_bottom"), 6) << ", Nu_top FD = " << dlmfd_tests::digits(nt, 6)
+        << std::endl;
+    out << "  |FD - FE-lumped| / Nu < 1e-6: " << dlmfd_tests::yes_no(relative(nb, fl.summary.last.at("Nu_bottom")) < 1e-6)
+        << ", Nu_bottom = -Nu_top to 1e-8: " << dlmfd_tests::yes_no(std::abs(nb + nt) < 1e-8)
+        << ", |Nu - 2| < 1e-2: " << dlmfd_tests::yes_no(std::abs(nb - 2.) < 1e-2) << std::endl;
+    out << "  L2 error of T: FD " << dlmfd_tests::digits(fd.summary.last.at("L2_error_temperature"), 3) << ", FE-lumped "
+        << dlmfd_tests::digits(fl.summary.last.at("L2_error_temperature"), 3) << ", the same to 1e-6: "
+        << dlmfd_tests::yes_no(relative(fd.summary.last.at("L2_error_temperature"),
+                                        fl.summary.last.at("L2_error_temperature")) < 1e-6)
+        << std::endl;
   }
   {
     const std::vector<std::string> o = {"geometry/cells per unit length=8", "time/end time=0.5",
