@@ -123,9 +123,9 @@ namespace dlmfd::fd
         // (58): the multiplier term M_L^-1 int lambda_T Y, 1/h^2 at the free nodes
         T_owned = *force;
         T_owned.scale(inverse_lumped_mass);
-        g.gather(T_owned, 0, old_rhs);
+        g.gather(T_owned, 0, spread_force);
         for (unsigned int k = 0; k < g.n_nodes(); ++k)
-          work[k] += old_rhs[k];
+          work[k] += spread_force[k];
         flux_force += *force;
       }
     diffusion->step(T, work, response);
@@ -141,12 +141,10 @@ namespace dlmfd::fd
     const StructuredGrid &g = *temperature_grid;
     T_owned                 = f;
     T_owned.scale(inverse_lumped_mass);
-    std::vector<double> spread;
-    g.gather(T_owned, 0, spread);
+    g.gather(T_owned, 0, homogeneous_force);
     zero.assign(g.n_nodes(), 0.);
-    std::vector<double> result;
-    diffusion->step(zero, spread, result);
-    g.scatter(result, 0, x);
+    diffusion->step(zero, homogeneous_force, homogeneous_response);
+    g.scatter(homogeneous_response, 0, x);
     constraints_T_hom.distribute(x);
     return 0;
   }

@@ -91,8 +91,9 @@ namespace dlmfd::fd
     TrilinosWrappers::MPI::Vector flux_force; // the multiplier forces of the last step, for the wall fluxes
 
     // arrays of one step
-    std::vector<double> T, T_old, ux, uy, ux_old, uy_old, conv, conv_old, forcing, old_rhs, work;
-    mutable std::vector<double> response, zero;
+    std::vector<double> T, T_old, ux, uy, ux_old, uy_old, conv, conv_old, forcing, spread_force, work;
+    std::vector<double>         response;
+    mutable std::vector<double> zero, homogeneous_force, homogeneous_response; // of solve_homogeneous
 
     std::unique_ptr<CellShift<2>> shift;
   };
