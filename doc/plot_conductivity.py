@@ -37,9 +37,21 @@ if os.path.exists(square):
         if sel:
             ax_k.plot([float(r["phi"]) for r in sel], [float(r["k_e"]) for r in sel], marker, mfc="none",
                       label="%s (h = %s)" % (mesh, sel[0]["h"]))
+random = os.path.join(here, "data", "conductivity_random.csv")
+if os.path.exists(random):
+    rows = list(csv.DictReader(open(random)))
+    beta = 4.0 / 6.0
+    p = [0.005 * i for i in range(0, 111)]
+    ax_k.plot(p, [(1 + beta * x) / (1 - beta * x) for x in p], "k--", lw=1, label="Maxwell-Garnett (HS lower bound)")
+    for mesh, marker in (("coarse", "^"), ("fine", "v"), ("coarse-fd", "1"), ("fine-fd", "2")):
+        sel = [r for r in rows if r["mesh"] == mesh]
+        if sel:
+            ax_k.plot([float(r["phi"]) for r in sel], [float(r["k_e"]) for r in sel], marker, ms=8,
+                      label="random, %s (h = %s)" % (mesh, sel[0]["h"]))
+if os.path.exists(square) or os.path.exists(random):
     ax_k.set_xlabel("area fraction phi")
     ax_k.set_ylabel("k_e / k_f")
-    ax_k.set_title("square array, k_r = 5")
+    ax_k.set_title("square and random arrays, k_r = 5")
 for ax in (ax_c, ax_k):
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
