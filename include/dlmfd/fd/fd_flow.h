@@ -68,7 +68,7 @@ namespace dlmfd::fd
   private:
     void assemble_poisson();
     void remove_null_space(std::vector<double> &p) const;
-    /// G = -u.grad u - (Gr/Re^2) T g/|g| at the nodes, component c.
+    /// G = -u.grad u - (Gr/Re^2) T g/|g| at the nodes (both components).
     void nonlinear_term(const std::vector<double> &ux, const std::vector<double> &uy, const std::vector<double> &T,
                         std::vector<double> &gx, std::vector<double> &gy) const;
 
