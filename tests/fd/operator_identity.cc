@@ -111,7 +111,6 @@ namespace
       const auto &g   = fd_flow.grid();
       const auto &cu  = fe_flow.velocity_constraints();
       const auto &fe_u = fe_flow.velocity_dof_handler();
-      const auto &fe_p = fe_flow.pressure_dof_handler();
       std::vector<unsigned int> component(fe_u.n_dofs());
       for (unsigned int k = 0; k < g.n_nodes(); ++k)
         for (unsigned int c = 0; c < 2; ++c)
@@ -183,7 +182,6 @@ namespace
       report("pressure Poisson (55): B M_L^-1 B^T = -h^2 div_h grad_h", dev_P, n_P);
       out << "  pressure null vectors: FE " << fe_flow.n_pressure_null_vectors() << ", FD "
           << fd_flow.n_pressure_null_vectors() << std::endl;
-      (void)fe_p;
     }
 
     // --------------------------------------------- the ADI step (59), exactly
