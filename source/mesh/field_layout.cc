@@ -12,17 +12,29 @@
 
 namespace dlmfd
 {
+  namespace
+  {
+    /// Empty constraints on the locally relevant DoFs, plus the periodic
+    /// left/right sides of a periodic mesh: what every field starts from.
+    template <int dim>
+    void start_with_periodicity(const DoFHandler<dim> &dofs, const FluidMesh<dim> &mesh,
+                                AffineConstraints<double> &constraints)
+    {
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+      constraints.clear();
+      constraints.reinit(relevant);
+      if (mesh.periodic_in_x())
+        DoFTools::make_periodicity_constraints(dofs, static_cast<types::boundary_id>(Side::left),
+                                               static_cast<types::boundary_id>(Side::right), 0, constraints);
+    }
+  } // namespace
+
   template <int dim>
   void make_velocity_constraints(const DoFHandler<dim> &dofs, const FluidMesh<dim> &mesh,
                                  const BoundaryParameters &boundary, AffineConstraints<double> &constraints)
   {
-    IndexSet relevant;
-    DoFTools::extract_locally_relevant_dofs(dofs, relevant);
-    constraints.clear();
-    constraints.reinit(relevant);
-    if (mesh.periodic_in_x())
-      DoFTools::make_periodicity_constraints(dofs, static_cast<types::boundary_id>(Side::left),
-                                             static_cast<types::boundary_id>(Side::right), 0, constraints);
+    start_with_periodicity(dofs, mesh, constraints);
     // Walls at rest first, then moving walls: a corner shared by a wall at
     // rest and a moving one stays at rest (interpolate_boundary_values does
     // not overwrite an existing constraint).
@@ -46,13 +58,7 @@ namespace dlmfd
   void make_temperature_constraints(const DoFHandler<dim> &dofs, const FluidMesh<dim> &mesh,
                                     const BoundaryParameters &boundary, AffineConstraints<double> &constraints)
   {
-    IndexSet relevant;
-    DoFTools::extract_locally_relevant_dofs(dofs, relevant);
-    constraints.clear();
-    constraints.reinit(relevant);
-    if (mesh.periodic_in_x())
-      DoFTools::make_periodicity_constraints(dofs, static_cast<types::boundary_id>(Side::left),
-                                             static_cast<types::boundary_id>(Side::right), 0, constraints);
+    start_with_periodicity(dofs, mesh, constraints);
     for (unsigned int s = 0; s < n_sides; ++s)
       {
         if (mesh.periodic_in_x() && s < 2)
