@@ -392,6 +392,11 @@ namespace dlmfd
     prm.declare_entry("collocation boundary points", "4", Patterns::Integer(3, 64),
                       "N points on each collocation element's boundary (centre weight N/2; the paper: "
                       "4 is enough at h = a/8).");
+    prm.declare_entry("collocation outer ring", "inside", Patterns::Selection("inside|on surface"),
+                      "Where the centres of the outermost collocation elements lie: inside (one element "
+                      "radius inside the surface, so that the elements reach it) or on surface (where the "
+                      "collocation-point method puts its boundary points; the elements then reach one "
+                      "radius beyond it). The paper's text fits both.");
     prm.declare_entry("channel shift height", "0", Patterns::Double(0.),
                       "The infinite channel of Section 4.2: when a particle centre falls below this "
                       "height above the bottom, all fields and particles are shifted up one cell. 0: off.");
@@ -477,6 +482,8 @@ namespace dlmfd
     collocation_element_radius  = prm.get_double("collocation element radius");
     collocation_boundary_points = prm.get_integer("collocation boundary points");
     collocation_ring_spacing    = prm.get_double("collocation ring spacing");
+    collocation_outer_ring      = prm.get("collocation outer ring") == "inside" ? CollocationOuterRing::inside :
+                                                                                 CollocationOuterRing::on_surface;
     channel_shift_height        = prm.get_double("channel shift height");
     thermal = prm.get("temperature condition") == "none"                      ? ThermalCondition::none :
               prm.get("temperature condition") == "fixed surface temperature" ?

@@ -12,9 +12,10 @@ namespace dlmfd
       {
         const double a   = particles[p].radius;
         const double rho = std::min(parameters.collocation_element_radius * h, a);
-        // rings k = 0..K at radii k D up to a - rho: the outer elements reach the surface
-        const unsigned int K = static_cast<unsigned int>(std::ceil((a - rho) / (parameters.collocation_ring_spacing * h) - 1e-9));
-        const double       D = K > 0 ? (a - rho) / K : 0.;
+        // rings k = 0..K at radii k D up to the outer ring's radius
+        const double outer = parameters.collocation_outer_ring == ParticleParameters::CollocationOuterRing::inside ? a - rho : a;
+        const unsigned int K = static_cast<unsigned int>(std::ceil(outer / (parameters.collocation_ring_spacing * h) - 1e-9));
+        const double       D = K > 0 ? outer / K : 0.;
         radius.push_back(rho);
         auto annulus = [&](const double r0, const double r1) { return M_PI * (r1 * r1 - r0 * r0); };
         element_particle.push_back(p);

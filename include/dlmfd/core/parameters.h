@@ -213,6 +213,13 @@ namespace dlmfd
       disk_mesh,           // Q1 multiplier on a quadrilateral disk mesh
       collocation_elements // the paper's Fig. 2: constant on small circular elements
     };
+    /// Where the outer ring of collocation-element centres lies (the paper's
+    /// text allows both readings of Fig. 2).
+    enum class CollocationOuterRing
+    {
+      inside,    // one element radius inside the surface: the outer elements reach it
+      on_surface // on the surface, where collocation points would be
+    };
     enum class ThermalCondition
     {
       none,                     // no temperature multiplier
@@ -241,6 +248,7 @@ namespace dlmfd
     double                collocation_element_radius  = 1.1; // in fluid cell sizes
     double                collocation_ring_spacing    = 2.;  // in fluid cell sizes
     unsigned int          collocation_boundary_points = 4;  // N of Fig. 2
+    CollocationOuterRing  collocation_outer_ring      = CollocationOuterRing::inside;
     double                density_ratio           = 1.; // rho_r (35)
     double                thermal_expansion_ratio = 0.; // beta_r (36)
     double                channel_shift_height    = 0.; // Section 4.2; 0: off

@@ -11,7 +11,8 @@
 // Rings: element radius rho = (collocation element radius) h, centres on
 // rings k = 0..K of radius k D, D about (collocation ring spacing) h, the
 // outer ring at a - rho so that the outer elements reach the particle
-// surface; ring k has 2 round(pi k) elements (symmetric about both axes), each standing for an equal
+// surface (collocation outer ring = inside) or at a (on surface: where the
+// collocation-point method has its boundary points); ring k has 2 round(pi k) elements (symmetric about both axes), each standing for an equal
 // share of the annulus between the mid-radii (the outer one up to a). The
 // paper takes the radius "slightly larger than the velocity mesh size" for
 // the Uzawa convergence; the elements overlap.
