@@ -59,8 +59,15 @@ namespace dlmfd
     temperature_dofs        = tfield.dof_handler;
     temperature_constraints = tfield.constraints;
     // the buoyancy integral of (52) from the fluid temperature, unless the solid carries its own
+    // (a quadrature of the fluid temperature over the disk, not a constraint:
+    // always the Gauss rule, which integrates over pi a^2 on the curved mesh;
+    // the vertex rule would miss 1.7 % of the area at 48 cells)
     if (free_motion() && parameters.physics.grashof != 0. && !solid)
-      temperature_disk = std::make_unique<LagrangianMesh<2, 2>>(state, pp, mesh.cell_size(), 1);
+      {
+        ParticleParameters sampling = pp;
+        sampling.quadrature         = ParticleParameters::MultiplierQuadrature::gauss;
+        temperature_disk = std::make_unique<LagrangianMesh<2, 2>>(state, sampling, mesh.cell_size(), 1);
+      }
 
     for (const auto &P : state)
       {

@@ -5,7 +5,6 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
-#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
@@ -37,7 +36,7 @@ namespace dlmfd
     , field(fluid_temperature.multiplier_field())
     , locator(locator)
     , comm(comm)
-    , disk(particles, solid_mesh_parameters(parameters.particles), h, 1)
+    , disk(particles, solid_mesh_parameters(parameters.particles), h, 1, LagrangianMesh<2, 2>::Geometry::polygon)
     , dt(parameters.time.time_step)
   {
     fluid_heat_source = make_function<2>(parameters.sources.heat_source, 1, "sources/heat source");
@@ -54,7 +53,7 @@ namespace dlmfd
     // the solid starts at the initial temperature field: (65) holds at t = 0
     auto T0 = make_function<2>(parameters.initial.fields.temperature, 1, "initial conditions/temperature");
     T0->set_time(0.);
-    VectorTools::interpolate(MappingQ1<2, 2>(), disk.dof_handler(), *T0, T_s);
+    VectorTools::interpolate(disk.mapping(), disk.dof_handler(), *T0, T_s);
     T_s_old = T_s;
     T_s_new = T_s;
 
@@ -99,8 +98,7 @@ namespace dlmfd
 
     // M_s and A_s: consistent Q1 on the disk mesh (independent of where the particle is)
     const QGauss<2>      quadrature(2);
-    MappingQ1<2, 2>      mapping;
-    FEValues<2, 2>       values(mapping, disk.fe(), quadrature, update_values | update_gradients | update_JxW_values);
+    FEValues<2, 2>       values(disk.mapping(), disk.fe(), quadrature, update_values | update_gradients | update_JxW_values);
     const unsigned int   k = disk.fe().n_dofs_per_cell();
     FullMatrix<double>   local_mass(k, k), local_stiffness(k, k);
     std::vector<types::global_dof_index> dofs(k);
@@ -193,8 +191,7 @@ namespace dlmfd
     // + int (Q_s - Q_f) psi at the mid-step time, as the fluid's source in (60)
     fluid_heat_source->set_time(time - 0.5 * dt);
     const QGauss<2>    quadrature(2);
-    MappingQ1<2, 2>    mapping;
-    FEValues<2, 2>     values(mapping, disk.fe(), quadrature,
+    FEValues<2, 2>     values(disk.mapping(), disk.fe(), quadrature,
                           update_values | update_quadrature_points | update_JxW_values);
     const unsigned int k = disk.fe().n_dofs_per_cell();
     std::vector<types::global_dof_index> dofs(k);
@@ -441,8 +438,7 @@ namespace dlmfd
   {
     std::vector<double> result(disk.n_particles(), 0.);
     const QGauss<2>     quadrature(2);
-    MappingQ1<2, 2>     mapping;
-    FEValues<2, 2>      values(mapping, disk.fe(), quadrature,
+    FEValues<2, 2>      values(disk.mapping(), disk.fe(), quadrature,
                           update_values | update_quadrature_points | update_JxW_values);
     std::vector<double> now(quadrature.size()), old(quadrature.size());
     for (const auto &cell : disk.dof_handler().active_cell_iterators())
@@ -475,8 +471,7 @@ namespace dlmfd
     // int_dP n_y T_s = int_P dT_s/dy (divergence theorem on the disk mesh)
     std::vector<double>         result(disk.n_particles(), 0.);
     const QGauss<2>             quadrature(2);
-    MappingQ1<2, 2>             mapping;
-    FEValues<2, 2>              values(mapping, disk.fe(), quadrature, update_gradients | update_JxW_values);
+    FEValues<2, 2>              values(disk.mapping(), disk.fe(), quadrature, update_gradients | update_JxW_values);
     std::vector<Tensor<1, 2>>   gradient(quadrature.size());
     for (const auto &cell : disk.dof_handler().active_cell_iterators())
       {

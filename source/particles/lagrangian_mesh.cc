@@ -3,8 +3,10 @@
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/manifold_lib.h>
 
 #include <cmath>
 
@@ -74,13 +76,30 @@ namespace dlmfd
   template <int dim, int spacedim>
   LagrangianMesh<dim, spacedim>::LagrangianMesh(const std::vector<Particle> &particles,
                                                 const ParticleParameters    &parameters, const double h,
-                                                const unsigned int n_components)
-    : n_particle(particles.size())
+                                                const unsigned int n_components, const Geometry geometry)
+    : geometry(geometry)
+    , n_particle(particles.size())
   {
     if constexpr (dim == 1)
       make_surface_mesh(tria, particles, parameters.surface_element_size * h);
     else
       make_disk_mesh(tria, particles, parameters.disk_element_size * h);
+    if (geometry == Geometry::curved)
+      {
+        // the particle surface: manifold id p on the surface cells (dim = 1) or
+        // on the boundary edges of the disk cells (dim = 2) of particle p
+        for (const auto &cell : tria.active_cell_iterators())
+          if constexpr (dim == 1)
+            cell->set_manifold_id(cell->material_id());
+          else
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary())
+                cell->face(f)->set_manifold_id(cell->material_id());
+        attach_surface_manifolds(particles);
+        cell_mapping = std::make_unique<MappingQ<dim, spacedim>>(2);
+      }
+    else
+      cell_mapping = std::make_unique<MappingQ1<dim, spacedim>>();
 
     finite_element = std::make_unique<FESystem<dim, spacedim>>(FE_Q<dim, spacedim>(1), n_components);
     dofs.reinit(tria);
@@ -133,15 +152,23 @@ namespace dlmfd
           cell->vertex(v) = P.center + Tensor<1, spacedim>({c * r[0] - s * r[1], s * r[0] + c * r[1]});
           moved[k]        = true;
         }
+    if (geometry == Geometry::curved)
+      attach_surface_manifolds(particles);
     update_points();
+  }
+
+  template <int dim, int spacedim>
+  void LagrangianMesh<dim, spacedim>::attach_surface_manifolds(const std::vector<Particle> &particles)
+  {
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      tria.set_manifold(p, SphericalManifold<dim, spacedim>(particles[p].center));
   }
 
   template <int dim, int spacedim>
   void LagrangianMesh<dim, spacedim>::update_points()
   {
     coupling_points.clear();
-    MappingQ1<dim, spacedim>  mapping;
-    FEValues<dim, spacedim>   values(mapping, *finite_element, rule,
+    FEValues<dim, spacedim>   values(*cell_mapping, *finite_element, rule,
                                    update_values | update_quadrature_points | update_JxW_values);
     std::vector<types::global_dof_index> local(finite_element->n_dofs_per_cell());
     for (const auto &cell : dofs.active_cell_iterators())

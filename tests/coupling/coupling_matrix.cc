@@ -3,17 +3,20 @@
 // - with the trapezoidal rule, C_ij = m_j phi_i(x_j): the bilinear weights of
 //   the vertex x_j in its fluid cell times the vertex's lumped mass m_j
 //   (computed here independently of the assembly);
-// - sum_ij C_ij = the area of the disk mesh (per velocity component) and the
-//   perimeter of the surface polygon, for both rules; both within O(h^2) of
-//   pi a^2 and 2 pi a.
+// - sum_ij C_ij = the measure of the Lagrangian mesh under its coupling rule
+//   and curved mapping (sum of JxW, computed here with FEValues), per
+//   velocity component, for both rules. With the Gauss rule that is pi a^2
+//   and 2 pi a to 1e-4: the cells on the surface are curved, not the
+//   inscribed 16-gon (-2.6 %) of straight cells. The vertex (trapezoidal)
+//   rule misses part of the curved boundary cells' area.
 #include <dlmfd/coupling/coupling_operator.h>
 #include <dlmfd/particles/lagrangian_mesh.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/temperature_solver.h>
 
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
-#include <deal.II/grid/grid_tools.h>
 
 #include "../tests.h"
 
@@ -28,12 +31,28 @@ namespace
     return std::max(0., 1 - std::abs(x[0] - xi[0]) / h) * std::max(0., 1 - std::abs(x[1] - xi[1]) / h);
   }
 
+  /// sum of JxW of the mesh's coupling rule under its own mapping
+  template <int lagdim>
+  double discrete_measure(const LagrangianMesh<lagdim, 2> &lag)
+  {
+    FEValues<lagdim, 2> values(lag.mapping(), lag.fe(), lag.quadrature(), update_JxW_values);
+    double              measure = 0.;
+    for (const auto &cell : lag.dof_handler().active_cell_iterators())
+      {
+        values.reinit(cell);
+        for (unsigned int q = 0; q < lag.quadrature().size(); ++q)
+          measure += values.JxW(q);
+      }
+    return measure;
+  }
+
   template <int lagdim>
   void check(dlmfd_tests::Output &out, const std::string &what, const LagrangianMesh<lagdim, 2> &lag,
              const DoFHandler<2> &fluid, const AffineConstraints<double> &constraints,
-             const UniformCellLocator<2> &locator, const double h, const double exact, const double discrete,
-             const bool trapezoidal, MPI_Comm comm)
+             const UniformCellLocator<2> &locator, const double h, const double exact, const bool trapezoidal,
+             MPI_Comm comm)
   {
+    const double             discrete = discrete_measure(lag);
     CouplingOperator         C(lag, fluid, constraints, locator, comm);
     const unsigned int       n_components = lag.fe().n_components();
     const double             sum          = C.sum_of_entries() / n_components;
@@ -41,7 +60,12 @@ namespace
         << dlmfd_tests::yes_no(std::abs(sum - discrete) < 1e-12) << "; relative to the exact one "
         << dlmfd_tests::digits((sum - exact) / exact, 2) << std::endl;
     if (!trapezoidal)
-      return;
+      {
+        // the curved surface cells: the Gauss rule sees the disk and the circle
+        out << "  gauss: within 1e-4 of the exact measure: " << dlmfd_tests::yes_no(std::abs(sum - exact) < 1e-4 * exact)
+            << std::endl;
+        return;
+      }
 
     // the vertices and the trapezoidal lumped masses, independently
     std::map<types::global_dof_index, Point<2>> fluid_points;
@@ -89,11 +113,11 @@ int main(int argc, char **argv)
       LagrangianMesh<2, 2> disk(particles, p.particles, h, 2);
       check(out, "  disk (" + std::to_string(disk.triangulation().n_active_cells()) + " cells), velocity", disk,
             flow.velocity_dof_handler(), flow.velocity_constraints(), locator, h, M_PI * a * a,
-            GridTools::volume(disk.triangulation()), rule == "trapezoidal", comm);
+            rule == "trapezoidal", comm);
       LagrangianMesh<1, 2> surface(particles, p.particles, h, 1);
       const unsigned int   N = surface.triangulation().n_active_cells();
       check(out, "  surface (" + std::to_string(N) + " elements), temperature", surface,
             temperature.dof_handler(), temperature.constraints(), locator, h, 2 * M_PI * a,
-            2 * N * a * std::sin(M_PI / N), rule == "trapezoidal", comm);
+            rule == "trapezoidal", comm);
     }
 }

@@ -6,6 +6,18 @@
 // material id is the index of its particle. Every rank holds the whole mesh.
 // The mesh follows its particles rigidly: move() places every vertex at
 // centre + R(orientation) (its position in the particle frame).
+//
+// Geometry::curved (the default): the cells on the particle surface are
+// curved, their boundary edge (dim = 2) or the cell itself (dim = 1) lying
+// on a SphericalManifold about the particle centre, and mapping() is a
+// MappingQ(2) that follows it. With straight cells (Geometry::polygon,
+// MappingQ1) the mesh covers the inscribed polygon only: a 16-gon has 2.5 %
+// less area than the disk (at h = a/8 with cells of about 2 h), so a
+// rigidity multiplier on it holds a smaller particle. The solid temperature
+// keeps the polygon: on curved cells the mapped Q1 space no longer holds
+// the linear functions, and the discrete identity k_e = k_d of (81)/(83)
+// that rests on them is lost (doc/method.md). Everything integrated over
+// the mesh uses mapping().
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -15,6 +27,7 @@
 #include <deal.II/base/quadrature.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping.h>
 #include <deal.II/grid/tria.h>
 
 #include <vector>
@@ -25,10 +38,16 @@ namespace dlmfd
   class LagrangianMesh : public MultiplierSupport
   {
   public:
+    enum class Geometry
+    {
+      curved, // the surface cells on the circle (MappingQ(2))
+      polygon // straight cells: the inscribed polygon (MappingQ1)
+    };
+
     /// Builds the mesh of every particle for fluid cell size @p h, with
     /// @p n_components multiplier components (1: temperature, spacedim: velocity).
     LagrangianMesh(const std::vector<Particle> &particles, const ParticleParameters &parameters, double h,
-                   unsigned int n_components);
+                   unsigned int n_components, Geometry geometry = Geometry::curved);
 
     void                  move(const std::vector<Particle> &particles) override;
     const CouplingPoints &points() const override { return coupling_points; }
@@ -40,6 +59,9 @@ namespace dlmfd
     const Triangulation<dim, spacedim> &triangulation() const { return tria; }
     const DoFHandler<dim, spacedim>    &dof_handler() const { return dofs; }
     const FiniteElement<dim, spacedim> &fe() const { return *finite_element; }
+    /// The geometry of the cells at the current placement (curved: exact on
+    /// the particle surface up to the MappingQ(2) interpolation of the arc).
+    const Mapping<dim, spacedim> &mapping() const { return *cell_mapping; }
     /// The coupling rule on each Lagrangian cell (trapezoidal or Gauss).
     const Quadrature<dim> &quadrature() const { return rule; }
     unsigned int           n_particles() const { return n_particle; }
@@ -47,11 +69,15 @@ namespace dlmfd
   private:
     /// The quadrature points, weights and shape values of the current placement.
     void update_points();
+    /// Attaches to manifold id p a SphericalManifold about particle p's centre.
+    void attach_surface_manifolds(const std::vector<Particle> &particles);
 
     Triangulation<dim, spacedim>             tria;
     std::unique_ptr<FESystem<dim, spacedim>> finite_element;
     DoFHandler<dim, spacedim>                dofs;
     Quadrature<dim>                          rule;
+    Geometry                                 geometry;
+    std::unique_ptr<Mapping<dim, spacedim>>  cell_mapping;
     unsigned int                             n_particle;
     std::vector<unsigned int>                dof_particle, dof_component;
     std::vector<unsigned int>                vertex_particle; // by vertex index
