@@ -1,10 +1,10 @@
 // A short coarse catalyst particle (prm/catalyst_particle.prm at h = 1/8,
 // 40 steps): the particle heats up and starts to fall. Both schemes give
-// the same vertical velocity to 2 %, and the same mean solid temperature to
-// 3 %: the simple scheme's multiplier lags one step, and while T_s still
-// grows about linearly from 0 that is a relative lag of dt / t = 2.5 % at
-// t = 0.4. The coupled scheme's Uzawa iteration meets its tolerance within
-// 20 iterations per step.
+// the same vertical velocity and mean solid temperature to 2 % (the simple
+// scheme's multiplier lags one step: while T_s still grows about linearly
+// from 0 that alone would be dt / t = 2.5 % at t = 0.4; the measured
+// difference, printed, is just below 2 %). The coupled scheme's Uzawa
+// iteration meets its tolerance within 20 iterations per step.
 // The coupled scheme again with the Uzawa tolerance 1e-3 instead of 1e-8:
 // every step reports 0 to 20 iterations (0 where lambda^n already meets the
 // tolerance), at most 5 on average (the paper: "typically less than 5"), and
@@ -91,6 +91,6 @@ int main(int argc, char **argv)
   const auto &c = result["coupled"], &s = result["simple"];
   const double dU = std::abs(c.first - s.first) / std::abs(c.first), dT = std::abs(c.second - s.second) / c.second;
   out << "schemes agree: U_y to 2 % " << dlmfd_tests::yes_no(dU < 0.02) << " (" << dlmfd_tests::digits(100 * dU, 2)
-      << " %), T_s to 3 % " << dlmfd_tests::yes_no(dT < 0.03) << " (" << dlmfd_tests::digits(100 * dT, 2) << " %)"
+      << " %), T_s to 2 % " << dlmfd_tests::yes_no(dT < 0.02) << " (" << dlmfd_tests::digits(100 * dT, 3) << " %)"
       << std::endl;
 }
