@@ -36,10 +36,15 @@ namespace dlmfd
               }
           }
       }
-    move(particles);
+    make_points(particles);
   }
 
   void CollocationElements::move(const std::vector<Particle> &particles)
+  {
+    coupling_points.follow(particles);
+  }
+
+  void CollocationElements::make_points(const std::vector<Particle> &particles)
   {
     coupling_points.clear();
     const double N = n_boundary_points;
@@ -47,9 +52,8 @@ namespace dlmfd
       {
         const unsigned int p = element_particle[e];
         const auto        &P = particles[p];
-        const double       c = std::cos(P.orientation), s = std::sin(P.orientation);
         const auto        &r = element_offset[e];
-        const Point<2>     centre(P.center[0] + c * r[0] - s * r[1], P.center[1] + s * r[0] + c * r[1]);
+        const Point<2>     centre = P.from_particle_frame(r);
         auto add = [&](const Point<2> &x, const double w) {
           coupling_points.add_point(x, w, p);
           coupling_points.add_shape(2 * e, 0, 1.);
@@ -66,6 +70,6 @@ namespace dlmfd
             add(centre + radius[p] * Tensor<1, 2>({std::cos(phi), std::sin(phi)}), element_area[e] / (1.5 * N));
           }
       }
-    coupling_points.close();
+    coupling_points.close(particles);
   }
 } // namespace dlmfd

@@ -121,40 +121,36 @@ namespace dlmfd
           }
       }
 
-    // each vertex in its particle's frame (orientation 0)
+    // each vertex in its particle's frame
     vertex_particle.assign(tria.n_vertices(), 0);
     vertex_offset.assign(tria.n_vertices(), Tensor<1, spacedim>());
     for (const auto &cell : tria.active_cell_iterators())
       for (const unsigned int v : cell->vertex_indices())
         {
-          const auto &P = particles[cell->material_id()];
-          const auto  r = cell->vertex(v) - P.center;
-          const double c = std::cos(P.orientation), s = std::sin(P.orientation);
           vertex_particle[cell->vertex_index(v)] = cell->material_id();
-          vertex_offset[cell->vertex_index(v)]   = Tensor<1, spacedim>({c * r[0] + s * r[1], -s * r[0] + c * r[1]});
+          vertex_offset[cell->vertex_index(v)]   = particles[cell->material_id()].to_particle_frame(cell->vertex(v));
         }
-    update_points();
+    make_points(particles);
   }
 
   template <int dim, int spacedim>
   void LagrangianMesh<dim, spacedim>::move(const std::vector<Particle> &particles)
   {
+    // the vertices (for the solid temperature and the output) ...
     std::vector<bool> moved(tria.n_vertices(), false);
     for (const auto &cell : tria.active_cell_iterators())
       for (const unsigned int v : cell->vertex_indices())
-        {
-          const unsigned int k = cell->vertex_index(v);
-          if (moved[k])
-            continue;
-          const auto  &P = particles[vertex_particle[k]];
-          const auto  &r = vertex_offset[k];
-          const double c = std::cos(P.orientation), s = std::sin(P.orientation);
-          cell->vertex(v) = P.center + Tensor<1, spacedim>({c * r[0] - s * r[1], s * r[0] + c * r[1]});
-          moved[k]        = true;
-        }
+        if (const unsigned int k = cell->vertex_index(v); !moved[k])
+          {
+            cell->vertex(v) = particles[vertex_particle[k]].from_particle_frame(vertex_offset[k]);
+            moved[k]        = true;
+          }
     if (geometry == Geometry::curved)
       attach_surface_manifolds(particles);
-    update_points();
+    // ... and the coupling points: a rigid motion carries the mapped
+    // quadrature points along and leaves JxW and the shape values as they
+    // were, so no FEValues pass is needed
+    coupling_points.follow(particles);
   }
 
   template <int dim, int spacedim>
@@ -165,7 +161,7 @@ namespace dlmfd
   }
 
   template <int dim, int spacedim>
-  void LagrangianMesh<dim, spacedim>::update_points()
+  void LagrangianMesh<dim, spacedim>::make_points(const std::vector<Particle> &particles)
   {
     coupling_points.clear();
     FEValues<dim, spacedim>   values(*cell_mapping, *finite_element, rule,
@@ -183,7 +179,7 @@ namespace dlmfd
                 coupling_points.add_shape(local[j], finite_element->system_to_component_index(j).first, psi);
           }
       }
-    coupling_points.close();
+    coupling_points.close(particles);
   }
 
   template class LagrangianMesh<1, 2>;

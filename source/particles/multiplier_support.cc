@@ -9,6 +9,7 @@ namespace dlmfd
     particle.clear();
     first_shape.clear();
     shapes.clear();
+    offset.clear();
   }
 
   void CouplingPoints::add_point(const Point<2> &x, const double w, const unsigned int particle_index)
@@ -24,8 +25,17 @@ namespace dlmfd
     shapes.push_back({dof, component, value});
   }
 
-  void CouplingPoints::close()
+  void CouplingPoints::close(const std::vector<Particle> &particles)
   {
     first_shape.push_back(shapes.size());
+    offset.resize(size());
+    for (unsigned int q = 0; q < size(); ++q)
+      offset[q] = particles[particle[q]].to_particle_frame(location[q]);
+  }
+
+  void CouplingPoints::follow(const std::vector<Particle> &particles)
+  {
+    for (unsigned int q = 0; q < size(); ++q)
+      location[q] = particles[particle[q]].from_particle_frame(offset[q]);
   }
 } // namespace dlmfd

@@ -36,6 +36,9 @@ namespace dlmfd
     unsigned int component_of_dof(types::global_dof_index j) const override { return j % 2; }
 
   private:
+    /// The points at the placement of @p particles (the construction).
+    void make_points(const std::vector<Particle> &particles);
+
     unsigned int              n_boundary_points;
     std::vector<unsigned int> element_particle;
     std::vector<Point<2>>     element_offset; // centre in the particle frame

@@ -5,7 +5,8 @@
 // multiplier of (33)-(34). All particles share one Triangulation; a cell's
 // material id is the index of its particle. Every rank holds the whole mesh.
 // The mesh follows its particles rigidly: move() places every vertex at
-// centre + R(orientation) (its position in the particle frame).
+// centre + R(orientation) (its position in the particle frame), and the
+// coupling points, computed once by an FEValues pass, go along with it.
 //
 // Geometry::curved (the default): the cells on the particle surface are
 // curved, their boundary edge (dim = 2) or the cell itself (dim = 1) lying
@@ -67,8 +68,9 @@ namespace dlmfd
     unsigned int           n_particles() const { return n_particle; }
 
   private:
-    /// The quadrature points, weights and shape values of the current placement.
-    void update_points();
+    /// The quadrature points, weights and shape values at the placement of
+    /// @p particles (the construction: move() carries them along).
+    void make_points(const std::vector<Particle> &particles);
     /// Attaches to manifold id p a SphericalManifold about particle p's centre.
     void attach_surface_manifolds(const std::vector<Particle> &particles);
 

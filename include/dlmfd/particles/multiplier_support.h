@@ -35,12 +35,17 @@ namespace dlmfd
     std::vector<unsigned int> particle;
     std::vector<unsigned int> first_shape; // shapes of point q: [first_shape[q], first_shape[q+1])
     std::vector<Shape>        shapes;
+    std::vector<Tensor<1, 2>> offset; // of each point from its particle's centre, in the particle frame
 
     unsigned int size() const { return location.size(); }
     void         clear();
     void         add_point(const Point<2> &x, double w, unsigned int particle_index);
     void         add_shape(types::global_dof_index dof, unsigned int component, double value);
-    void         close(); // after the last point
+    /// After the last point: records each point in its particle's frame.
+    void close(const std::vector<Particle> &particles);
+    /// Places every point where the particles' current centres and
+    /// orientations carry it; weights and shapes stay.
+    void follow(const std::vector<Particle> &particles);
   };
 
   class MultiplierSupport

@@ -28,6 +28,22 @@ namespace dlmfd
     /// Moment of inertia per unit density about the centre (disk: area a^2 / 2).
     double moment_of_inertia() const { return 0.5 * area() * radius * radius; }
 
+    /// The point at offset r from the centre in the particle frame (the
+    /// frame turned by the orientation).
+    Point<2> from_particle_frame(const Tensor<1, 2> &r) const
+    {
+      const double c = std::cos(orientation), s = std::sin(orientation);
+      return center + Tensor<1, 2>({c * r[0] - s * r[1], s * r[0] + c * r[1]});
+    }
+
+    /// The offset of x from the centre in the particle frame.
+    Tensor<1, 2> to_particle_frame(const Point<2> &x) const
+    {
+      const Tensor<1, 2> r = x - center;
+      const double       c = std::cos(orientation), s = std::sin(orientation);
+      return Tensor<1, 2>({c * r[0] + s * r[1], -s * r[0] + c * r[1]});
+    }
+
     /// Rigid-body velocity U + omega x r at the point x.
     Tensor<1, 2> rigid_velocity(const Point<2> &x) const
     {
