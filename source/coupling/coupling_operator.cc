@@ -2,6 +2,7 @@
 #include <dlmfd/core/input_error.h>
 
 
+#include <algorithm>
 #include <map>
 
 namespace dlmfd
@@ -20,6 +21,10 @@ namespace dlmfd
 
     multiplier_mass.reinit(multiplier.n_dofs());
     unsigned int n_local_points = 0;
+    unsigned int n_particles    = 0;
+    for (const unsigned int p : points.particle)
+      n_particles = std::max(n_particles, p + 1);
+    local_points.assign(n_particles, 0);
     for (unsigned int q = 0; q < points.size(); ++q)
       {
         const double w = points.weight[q];
@@ -30,6 +35,7 @@ namespace dlmfd
         if (!location)
           continue;
         ++n_local_points;
+        ++local_points[points.particle[q]];
         typename DoFHandler<2>::active_cell_iterator fluid_cell(&fluid_dofs.get_triangulation(),
                                                                location->cell->level(), location->cell->index(),
                                                                &fluid_dofs);

@@ -45,6 +45,8 @@ namespace dlmfd
     inverse_schur_diagonal = C->schur_diagonal(ghosted_scratch);
     for (auto &d : inverse_schur_diagonal)
       d = d > 0 ? 1. / d : 0.;
+    schur_matrix.reinit(*C, multiplier_support, field, comm);
+    schur_matrix.restrict_to_owned(inverse_schur_diagonal, jacobi);
   }
 
   void MultiplierConstraint::add_old_multiplier_force(TrilinosWrappers::MPI::Vector &f) const
@@ -69,12 +71,6 @@ namespace dlmfd
       ghosted = owned_scratch;
   }
 
-  void MultiplierConstraint::apply_schur(const Vector<double> &v, const double dt, Vector<double> &Av) const
-  {
-    correction(v, dt, ghosted_scratch);
-    C->sample(ghosted_scratch, Av);
-  }
-
   std::string MultiplierConstraint::failure_message(const unsigned int iterations, const double residual,
                                                     const double target, const double time) const
   {
@@ -86,21 +82,24 @@ namespace dlmfd
     return m;
   }
 
-  unsigned int MultiplierConstraint::solve(const Vector<double> &b, const double target, const double dt,
-                                           const double time, Vector<double> &x, const ParticleBlocks *blocks) const
+  unsigned int MultiplierConstraint::solve(const TrilinosWrappers::MPI::Vector &b, const double target,
+                                           const double dt, const double time, TrilinosWrappers::MPI::Vector &x,
+                                           const ParticleBlocks *blocks) const
   {
-    const unsigned int n     = b.size();
-    const auto         schur = multiplier_operator(n, [this, dt](Vector<double> &Av, const Vector<double> &v) {
-      apply_schur(v, dt, Av);
+    using VectorType = TrilinosWrappers::MPI::Vector;
+    const IndexSet &owned = schur_matrix.owned_dofs();
+    const auto      schur = multiplier_operator(owned, comm, [this, dt](VectorType &Av, const VectorType &v) {
+      schur_matrix.vmult(Av, v);
+      Av *= dt;
     });
     // block Jacobi on the particles' own blocks, or Jacobi P = diag(A)
-    const auto precondition = multiplier_operator(n, [this, dt, blocks](Vector<double> &z, const Vector<double> &r) {
+    const auto precondition = multiplier_operator(owned, comm, [this, dt, blocks](VectorType &z, const VectorType &r) {
       if (blocks)
         blocks->apply_inverse(r, z, dt);
       else
         {
           z = r;
-          z.scale(inverse_schur_diagonal);
+          z.scale(jacobi);
           z /= dt;
         }
     });
@@ -111,11 +110,13 @@ namespace dlmfd
   }
 
   unsigned int MultiplierConstraint::solve_with_bodies(const double target, const double dt, const double time,
-                                                       FreeParticles &bodies, Vector<double> &dlambda)
+                                                       FreeParticles &bodies, TrilinosWrappers::MPI::Vector &dlambda)
   {
+    using VectorType             = TrilinosWrappers::MPI::Vector;
     const RigidMotions   &R      = *bodies.motions;
     const ParticleBlocks &blocks = *bodies.blocks;
-    const unsigned int    n      = lambda.size();
+    const IndexSet       &owned  = schur_matrix.owned_dofs();
+    const auto           &owned_list = schur_matrix.owned_list();
     const unsigned int    N      = R.n_particles();
     const unsigned int    m      = 3 * N;
     const auto           &particle = R.particle_of_dof();
@@ -125,7 +126,8 @@ namespace dlmfd
     // over all particles at once (the blocks are apart), inverted
     std::vector<FullMatrix<double>> inverse_blocks(N, FullMatrix<double>(3, 3)), S_blocks(N, FullMatrix<double>(3, 3));
     {
-      Vector<double> e(m), Re(n), z(n);
+      Vector<double> e(m), local(9 * N);
+      VectorType     Re(owned, comm), z(owned, comm);
       for (unsigned int k = 0; k < 3; ++k)
         {
           e = 0.;
@@ -133,12 +135,18 @@ namespace dlmfd
             e(3 * p + k) = 1.;
           R.apply(e, Re);
           blocks.apply_inverse(Re, z, dt);
-          for (unsigned int j = 0; j < n; ++j)
+          const double *z_values = z.trilinos_vector()[0];
+          for (unsigned int i = 0; i < owned_list.size(); ++i)
             for (unsigned int l = 0; l < 3; ++l)
-              S_blocks[particle[j]](l, k) += R.weight(j, l) * z(j);
+              local(9 * particle[owned_list[i]] + 3 * l + k) += R.weight(owned_list[i], l) * z_values[i];
         }
+      // each particle's block comes from its owner alone
+      Utilities::MPI::sum(local, comm, local);
       for (unsigned int p = 0; p < N; ++p)
         {
+          for (unsigned int l = 0; l < 3; ++l)
+            for (unsigned int k = 0; k < 3; ++k)
+              S_blocks[p](l, k) = local(9 * p + 3 * l + k);
           for (unsigned int k = 0; k < 3; ++k)
             S_blocks[p](k, k) += bodies.mass_over_dt(3 * p + k);
           S_blocks[p].symmetrize();
@@ -148,8 +156,9 @@ namespace dlmfd
 
     // A^-1 R x from the first guess A_bd^-1 R x (exact for a particle whose
     // points share no fluid node with another's)
-    auto solve_response = [&](const Vector<double> &x, Vector<double> &y, const double response_target) {
-      Vector<double> Rx(n);
+    auto solve_response = [&](const Vector<double> &x, VectorType &y, const double response_target) {
+      VectorType Rx(owned, comm);
+      y.reinit(owned, comm);
       R.apply(x, Rx);
       blocks.apply_inverse(Rx, y, dt);
       iterations += solve(Rx, response_target < 0 ? response_tolerance() * Rx.l2_norm() : response_target, dt, time, y,
@@ -157,7 +166,7 @@ namespace dlmfd
     };
     // S x = R^T A^-1 R x + K/dt x
     const auto S = [&](Vector<double> &Sx, const Vector<double> &x) {
-      Vector<double> y;
+      VectorType y;
       solve_response(x, y, -1.);
       R.apply_transpose(y, Sx);
       for (unsigned int i = 0; i < m; ++i)
@@ -188,7 +197,7 @@ namespace dlmfd
                });
 
     // dlambda = mu_0 - A^-1 R W, V = -W
-    Vector<double> y;
+    VectorType y;
     solve_response(W, y, target);
     dlambda -= y;
     bodies.velocity.reinit(m);
@@ -231,11 +240,13 @@ namespace dlmfd
       }
     const double target = tolerance * scale;
 
-    Vector<double> dlambda(g.size());
-    const bool     free = bodies && bodies->motions->n_particles() > 0;
-    unsigned int   k    = solve(r, target, dt, time, dlambda, free ? bodies->blocks : nullptr);
+    TrilinosWrappers::MPI::Vector r_owned, dlambda_owned(schur_matrix.owned_dofs(), comm);
+    schur_matrix.restrict_to_owned(r, r_owned);
+    const bool   free = bodies && bodies->motions->n_particles() > 0;
+    unsigned int k    = solve(r_owned, target, dt, time, dlambda_owned, free ? bodies->blocks : nullptr);
     if (free)
-      k += solve_with_bodies(target, dt, time, *bodies, dlambda);
+      k += solve_with_bodies(target, dt, time, *bodies, dlambda_owned);
+    const Vector<double> dlambda(dlambda_owned); // gathered on every rank
 
     // x^{n+1} = x* + dt M_L^-1 C dlambda, lambda^{n+1} = lambda^n + dlambda
     if (dlambda.linfty_norm() > 0)
@@ -262,8 +273,10 @@ namespace dlmfd
   }
 
   void RigidMotions::reinit(const MultiplierSupport &support, const Vector<double> &translation_weights,
-                            const Vector<double> &rotation_weights, const unsigned int n_particles)
+                            const Vector<double> &rotation_weights, const unsigned int n_particles,
+                            const SchurMatrix &multiplier_partition)
   {
+    partition   = &multiplier_partition;
     n_particle  = n_particles;
     translation = translation_weights;
     rotation    = rotation_weights;
@@ -292,5 +305,32 @@ namespace dlmfd
         RtL(3 * particle[j] + component[j]) += translation(j) * lambda(j);
         RtL(3 * particle[j] + 2) += rotation(j) * lambda(j);
       }
+  }
+
+  void RigidMotions::apply(const Vector<double> &V, TrilinosWrappers::MPI::Vector &RV) const
+  {
+    const auto &owned = partition->owned_list();
+    double     *values = RV.trilinos_vector()[0];
+    for (unsigned int l = 0; l < owned.size(); ++l)
+      {
+        const auto j = owned[l];
+        values[l]    = translation(j) * V(3 * particle[j] + component[j]) + rotation(j) * V(3 * particle[j] + 2);
+      }
+  }
+
+  void RigidMotions::apply_transpose(const TrilinosWrappers::MPI::Vector &lambda, Vector<double> &RtL) const
+  {
+    // a particle's DoFs all lie on its owner: the sum over ranks adds zeros
+    // to each particle's value, which is the same on every partition
+    const auto   &owned  = partition->owned_list();
+    const double *values = lambda.trilinos_vector()[0];
+    RtL.reinit(3 * n_particle);
+    for (unsigned int l = 0; l < owned.size(); ++l)
+      {
+        const auto j = owned[l];
+        RtL(3 * particle[j] + component[j]) += translation(j) * values[l];
+        RtL(3 * particle[j] + 2) += rotation(j) * values[l];
+      }
+    Utilities::MPI::sum(RtL, partition->communicator(), RtL);
   }
 } // namespace dlmfd

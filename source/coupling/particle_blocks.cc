@@ -1,123 +1,101 @@
 #include <dlmfd/coupling/particle_blocks.h>
 
-#include <algorithm>
-#include <cmath>
-#include <map>
+#include <deal.II/lac/lapack_full_matrix.h>
+
+#include <Epetra_CrsMatrix.h>
 
 namespace dlmfd
 {
-  ParticleBlocks::ParticleBlocks(const GeometryParameters &geometry, const double h)
-    : geometry(geometry)
-    , h(h)
-    , nx(static_cast<unsigned int>(std::lround(geometry.length / h)))
-    , ny(static_cast<unsigned int>(std::lround(geometry.height / h)))
-  {}
-
-  void ParticleBlocks::update(const MultiplierSupport &support, const unsigned int n_particles)
+  void ParticleBlocks::update(const SchurMatrix &schur, const MultiplierSupport &support,
+                              const unsigned int n_particles)
   {
-    const auto        &points = support.points();
-    const unsigned int n_c    = support.n_components();
-    dofs.assign(n_particles, std::vector<std::vector<types::global_dof_index>>(n_c));
-    std::vector<std::vector<std::map<types::global_dof_index, unsigned int>>> local(
-      n_particles, std::vector<std::map<types::global_dof_index, unsigned int>>(n_c));
-    for (types::global_dof_index j = 0; j < support.n_dofs(); ++j)
-      {
-        const unsigned int p = support.particle_of_dof(j), c = support.component_of_dof(j);
-        local[p][c][j] = dofs[p][c].size();
-        dofs[p][c].push_back(j);
-      }
+    const Epetra_CrsMatrix &A    = schur.matrix().trilinos_matrix();
+    const auto             &rows = A.RowMap();
+    const unsigned int      rank = Utilities::MPI::this_mpi_process(schur.communicator());
+    const unsigned int      n_c  = support.n_components();
 
-    // B(node, j) = sum_q phi_node(x_q) psi_j(x_q) w_q, per particle and component, over the free nodes
-    using Row = std::map<unsigned int, double>; // local DoF -> B value
-    std::vector<std::vector<std::map<unsigned long, Row>>> B(n_particles, std::vector<std::map<unsigned long, Row>>(n_c));
-    const double length = nx * h, height = ny * h;
-    for (unsigned int q = 0; q < points.size(); ++q)
-      {
-        Point<2> x = points.location[q];
-        if (geometry.periodic_in_x)
-          x[0] -= length * std::floor(x[0] / length);
-        x[0]        = std::clamp(x[0], 0., length);
-        x[1]        = std::clamp(x[1], 0., height);
-        const int I = std::clamp(static_cast<int>(std::floor(x[0] / h)), 0, static_cast<int>(nx) - 1);
-        const int J = std::clamp(static_cast<int>(std::floor(x[1] / h)), 0, static_cast<int>(ny) - 1);
-        const double xi = (x[0] - I * h) / h, eta = (x[1] - J * h) / h;
-        const unsigned int p = points.particle[q];
-        for (unsigned int a = 0; a < 2; ++a)
-          for (unsigned int b = 0; b < 2; ++b)
-            {
-              unsigned int node_i = I + a;
-              const unsigned int node_j = J + b;
-              if (geometry.periodic_in_x)
-                node_i %= nx;
-              else if (node_i == 0 || node_i == nx)
-                continue; // a wall node: Dirichlet
-              if (node_j == 0 || node_j == ny)
-                continue;
-              const double phi = (a ? xi : 1 - xi) * (b ? eta : 1 - eta);
-              if (phi == 0.)
-                continue;
-              const unsigned long node = node_i + static_cast<unsigned long>(nx + 1) * node_j;
-              for (unsigned int k = points.first_shape[q]; k < points.first_shape[q + 1]; ++k)
-                {
-                  const auto &psi = points.shapes[k];
-                  B[p][psi.component][node][local[p][psi.component].at(psi.dof)] += phi * psi.value * points.weight[q];
-                }
-            }
-      }
-
-    // A_pp = C_p^T M_L^-1 C_p per unit dt, M_L = h^2 at every free node
-    factor.assign(n_particles, std::vector<LAPACKFullMatrix<double>>(n_c));
-    inverse_diagonal.assign(n_particles, std::vector<Vector<double>>(n_c));
-    scratch.assign(n_particles, std::vector<Vector<double>>(n_c));
-    factorised.assign(n_particles, std::vector<bool>(n_c, false));
-    const double inverse_mass = 1. / (h * h);
+    // the owned particles' DoFs per component, and each DoF's place in its block
+    particles.clear();
+    std::vector<int> first_block(n_particles, -1);
     for (unsigned int p = 0; p < n_particles; ++p)
-      for (unsigned int c = 0; c < n_c; ++c)
+      if (schur.owner(p) == rank)
         {
-          const unsigned int n = dofs[p][c].size();
-          FullMatrix<double> A(n, n);
-          for (const auto &[node, row] : B[p][c])
-            for (const auto &[j, bj] : row)
-              for (const auto &[k, bk] : row)
-                A(j, k) += inverse_mass * bj * bk;
-          inverse_diagonal[p][c].reinit(n);
-          scratch[p][c].reinit(n);
-          for (unsigned int j = 0; j < n; ++j)
-            inverse_diagonal[p][c](j) = A(j, j) > 0 ? 1. / A(j, j) : 0.;
-          auto &F = factor[p][c];
-          F.reinit(n, n);
-          F = A;
-          F.set_property(LAPACKSupport::symmetric);
-          try
-            {
-              F.compute_cholesky_factorization();
-              factorised[p][c] = true;
-            }
-          catch (...)
-            {
-              // a multiplier DoF with no free node (a particle against a
-              // wall): its block is singular; Jacobi for this block
-              factorised[p][c] = false;
-            }
+          first_block[p] = particles.size() * n_c;
+          particles.push_back(p);
         }
+    blocks.assign(particles.size() * n_c, Block());
+    // local: the index in the vectors (the place in the owned list);
+    // matrix_rows: the row in A's own local numbering
+    std::vector<int>                       place(support.n_dofs(), -1);
+    std::vector<std::vector<int>>          matrix_rows(blocks.size());
+    const auto                            &owned = schur.owned_list();
+    for (unsigned int l = 0; l < owned.size(); ++l)
+      {
+        const auto         j = owned[l];
+        const unsigned int b = first_block[support.particle_of_dof(j)] + support.component_of_dof(j);
+        place[j]             = blocks[b].local.size();
+        blocks[b].local.push_back(l);
+        matrix_rows[b].push_back(rows.LID(static_cast<int>(j)));
+      }
+
+    for (unsigned int b = 0; b < blocks.size(); ++b)
+      {
+        auto              &block = blocks[b];
+        const unsigned int n     = block.local.size();
+        LAPACKFullMatrix<double> F(n, n);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            int     n_entries;
+            double *values;
+            int    *columns;
+            const int error = A.ExtractMyRowView(matrix_rows[b][i], n_entries, values, columns);
+            AssertThrow(error == 0, ExcMessage("particle blocks: a row of the Schur matrix is not on its owner"));
+            for (int k = 0; k < n_entries; ++k)
+              {
+                const int j = A.ColMap().GID(columns[k]);
+                if (support.particle_of_dof(j) == particles[b / n_c] && support.component_of_dof(j) == b % n_c)
+                  F(i, place[j]) = values[k];
+              }
+          }
+        block.inverse_diagonal.reinit(n);
+        for (unsigned int i = 0; i < n; ++i)
+          block.inverse_diagonal(i) = F(i, i) > 0 ? 1. / F(i, i) : 0.;
+        F.set_property(LAPACKSupport::symmetric);
+        try
+          {
+            F.invert(); // Cholesky, then its inverse
+            block.inverse.reinit(n, n); // (the assignment copies, it does not resize)
+            block.inverse    = F;
+            block.factorised = true;
+          }
+        catch (...)
+          {
+            // a multiplier DoF with no free node (a particle against a
+            // wall): its block is singular; Jacobi for this block
+            block.factorised = false;
+          }
+      }
   }
 
-  void ParticleBlocks::apply_inverse(const Vector<double> &r, Vector<double> &z, const double dt) const
+  void ParticleBlocks::apply_inverse(const TrilinosWrappers::MPI::Vector &r, TrilinosWrappers::MPI::Vector &z,
+                                     const double dt) const
   {
-    z.reinit(r.size());
-    for (unsigned int p = 0; p < dofs.size(); ++p)
-      for (unsigned int c = 0; c < dofs[p].size(); ++c)
-        {
-          const auto &d     = dofs[p][c];
-          auto       &block = scratch[p][c];
-          for (unsigned int j = 0; j < d.size(); ++j)
-            block(j) = r(d[j]);
-          if (factorised[p][c])
-            factor[p][c].solve(block);
-          else
-            block.scale(inverse_diagonal[p][c]);
-          for (unsigned int j = 0; j < d.size(); ++j)
-            z(d[j]) = block(j) / dt;
-        }
+    const double *r_values = r.trilinos_vector()[0];
+    double       *z_values = z.trilinos_vector()[0];
+    for (const auto &block : blocks)
+      {
+        const unsigned int n = block.local.size();
+        in.reinit(n, true);
+        out.reinit(n, true);
+        for (unsigned int i = 0; i < n; ++i)
+          in(i) = r_values[block.local[i]];
+        if (block.factorised)
+          block.inverse.vmult(out, in);
+        else
+          for (unsigned int i = 0; i < n; ++i)
+            out(i) = block.inverse_diagonal(i) * in(i);
+        for (unsigned int i = 0; i < n; ++i)
+          z_values[block.local[i]] = out(i) / dt;
+      }
   }
 } // namespace dlmfd

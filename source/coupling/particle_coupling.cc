@@ -31,7 +31,6 @@ namespace dlmfd
     , mesh(mesh)
     , state(make_particles(parameters.particles))
     , locator(mesh)
-    , rigid_blocks(parameters.geometry, mesh.cell_size())
     , collisions(parameters, mesh.cell_size())
     , comm(mesh.communicator())
   {
@@ -97,8 +96,8 @@ namespace dlmfd
       {
         // the rigid motions R of the free particles, and the particles' own
         // blocks of the multiplier's Schur complement
-        rigid_motions.reinit(rigid->support(), C.lumped_mass(), torque_weights, state.size());
-        rigid_blocks.update(rigid->support(), state.size());
+        rigid_motions.reinit(rigid->support(), C.lumped_mass(), torque_weights, state.size(), rigid->schur());
+        rigid_blocks.update(rigid->schur(), rigid->support(), state.size());
       }
     if (thermal)
       // (62): int_dP T_b zeta

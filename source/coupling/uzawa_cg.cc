@@ -25,16 +25,36 @@ namespace dlmfd
     return op;
   }
 
-  unsigned int uzawa_cg(const LinearOperator<Vector<double>> &A, const LinearOperator<Vector<double>> &P,
-                        Vector<double> &x, const Vector<double> &b, const double target,
+  LinearOperator<TrilinosWrappers::MPI::Vector> multiplier_operator(
+    const IndexSet &owned, MPI_Comm comm,
+    std::function<void(TrilinosWrappers::MPI::Vector &, const TrilinosWrappers::MPI::Vector &)> vmult)
+  {
+    using VectorType = TrilinosWrappers::MPI::Vector;
+    LinearOperator<VectorType> op;
+    op.vmult     = vmult;
+    op.vmult_add = [vmult, owned, comm](VectorType &dst, const VectorType &src) {
+      VectorType tmp(owned, comm);
+      vmult(tmp, src);
+      dst += tmp;
+    };
+    op.Tvmult               = op.vmult; // symmetric
+    op.Tvmult_add           = op.vmult_add;
+    op.reinit_range_vector  = [owned, comm](VectorType &v, const bool omit) { v.reinit(owned, comm, omit); };
+    op.reinit_domain_vector = op.reinit_range_vector;
+    return op;
+  }
+
+  template <typename VectorType>
+  unsigned int uzawa_cg(const LinearOperator<VectorType> &A, const LinearOperator<VectorType> &P, VectorType &x,
+                        const VectorType &b, const double target,
                         const unsigned int max_iterations,
                         const std::function<std::string(unsigned int, double)> &failure)
   {
     // the residual of the first guess; CG on the correction from zero
-    Vector<double> r(b);
+    VectorType r(b);
     if (x.linfty_norm() > 0)
       {
-        Vector<double> Ax(b.size());
+        VectorType Ax(b);
         A.vmult(Ax, x);
         r -= Ax;
       }
@@ -43,9 +63,10 @@ namespace dlmfd
       throw RunError(failure(0, r0));
     if (r0 <= target)
       return 0;
-    Vector<double>           d(b.size());
-    SolverControl            control(max_iterations, target, false, false);
-    SolverCG<Vector<double>> cg(control);
+    VectorType d(b);
+    d = 0.;
+    SolverControl        control(max_iterations, target, false, false);
+    SolverCG<VectorType> cg(control);
     try
       {
         cg.solve(A, d, r, P);
@@ -57,4 +78,12 @@ namespace dlmfd
     x += d;
     return control.last_step();
   }
+
+  template unsigned int uzawa_cg(const LinearOperator<Vector<double>> &, const LinearOperator<Vector<double>> &,
+                                 Vector<double> &, const Vector<double> &, double, unsigned int,
+                                 const std::function<std::string(unsigned int, double)> &);
+  template unsigned int uzawa_cg(const LinearOperator<TrilinosWrappers::MPI::Vector> &,
+                                 const LinearOperator<TrilinosWrappers::MPI::Vector> &,
+                                 TrilinosWrappers::MPI::Vector &, const TrilinosWrappers::MPI::Vector &, double,
+                                 unsigned int, const std::function<std::string(unsigned int, double)> &);
 } // namespace dlmfd

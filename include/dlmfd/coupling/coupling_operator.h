@@ -57,6 +57,8 @@ namespace dlmfd
     /// Number of Lagrangian quadrature points (each owned by exactly one rank).
     unsigned int n_points() const { return n_total_points; }
     unsigned int n_dofs() const { return multiplier_mass.size(); }
+    /// Per particle: how many of its points lie in this rank's cells.
+    const std::vector<unsigned int> &local_points_per_particle() const { return local_points; }
 
     struct Entry
     {
@@ -77,5 +79,6 @@ namespace dlmfd
     mutable std::list<std::pair<const Epetra_BlockMap *, std::vector<int>>> local_indices;
     Vector<double>                   multiplier_mass;
     unsigned int                     n_total_points = 0;
+    std::vector<unsigned int>        local_points;
   };
 } // namespace dlmfd

@@ -33,10 +33,18 @@
 // their multiplier points share a fluid node, so for particles apart from
 // each other both preconditioners are exact: every CG takes one iteration.
 // The blocks also give the first guess A_pp^-1 R_p V_p of each response.
+//
+// A is assembled and distributed by particle (schur_matrix.h): the Uzawa
+// CGs run on distributed multiplier vectors, the CG on S on the 3N
+// velocities, which every rank holds (R^T x is a sum over each particle's
+// DoFs on its owner, then one reduction of 3N numbers). The multiplier lambda
+// itself stays replicated between the solves: it is gathered once per solve,
+// for the field correction and the diagnostics.
 #pragma once
 
 #include <dlmfd/coupling/coupling_operator.h>
 #include <dlmfd/coupling/particle_blocks.h>
+#include <dlmfd/coupling/schur_matrix.h>
 #include <dlmfd/coupling/uzawa_cg.h>
 
 #include <deal.II/lac/full_matrix.h>
@@ -55,13 +63,16 @@ namespace dlmfd
   class RigidMotions
   {
   public:
+    /// @p partition: how the multiplier DoFs are distributed.
     void reinit(const MultiplierSupport &support, const Vector<double> &translation_weights,
-                const Vector<double> &rotation_weights, unsigned int n_particles);
+                const Vector<double> &rotation_weights, unsigned int n_particles, const SchurMatrix &partition);
     unsigned int n_particles() const { return n_particle; }
     /// RV = R V (V: U_x, U_y, omega per particle).
     void apply(const Vector<double> &V, Vector<double> &RV) const;
-    /// RtL = R^T lambda.
+    void apply(const Vector<double> &V, TrilinosWrappers::MPI::Vector &RV) const;
+    /// RtL = R^T lambda (every rank gets all 3N values).
     void apply_transpose(const Vector<double> &lambda, Vector<double> &RtL) const;
+    void apply_transpose(const TrilinosWrappers::MPI::Vector &lambda, Vector<double> &RtL) const;
     /// R_k(j): the weight of multiplier DoF j in mode k (0, 1: U_x, U_y; 2: omega) of its particle.
     double weight(unsigned int j, unsigned int k) const
     {
@@ -73,6 +84,7 @@ namespace dlmfd
     unsigned int              n_particle = 0;
     std::vector<unsigned int> particle, component;
     Vector<double>            translation, rotation;
+    const SchurMatrix        *partition = nullptr;
   };
 
   /// The free particles' equations (52) in the multiplier sub-problem.
@@ -107,22 +119,22 @@ namespace dlmfd
 
     const Vector<double>    &multiplier() const { return lambda; }
     const CouplingOperator  &coupling() const { return *C; }
+    /// A = C^T M_L^-1 C per unit dt, assembled and distributed by particle.
+    const SchurMatrix       &schur() const { return schur_matrix; }
     const MultiplierSupport &support() const { return multiplier_support; }
     const UzawaResult       &last() const { return last_result; }
 
   private:
     /// dt M_L^-1 C v as a ghosted fluid vector (constraints distributed).
     void correction(const Vector<double> &v, double dt, TrilinosWrappers::MPI::Vector &ghosted) const;
-    /// A v = dt C^T M_L^-1 C v.
-    void apply_schur(const Vector<double> &v, double dt, Vector<double> &Av) const;
-    /// Uzawa CG on A x = b from the given x, to |b - A x| <= target, with the
-    /// particle blocks' inverse as preconditioner (or Jacobi if null).
-    unsigned int solve(const Vector<double> &b, double target, double dt, double time, Vector<double> &x,
-                       const ParticleBlocks *blocks = nullptr) const;
+    /// Uzawa CG on dt A x = b from the given x, to |b - dt A x| <= target,
+    /// with the particle blocks' inverse as preconditioner (or Jacobi if null).
+    unsigned int solve(const TrilinosWrappers::MPI::Vector &b, double target, double dt, double time,
+                       TrilinosWrappers::MPI::Vector &x, const ParticleBlocks *blocks = nullptr) const;
     /// The free particles' part: dlambda = mu_0 - A^-1 R W (mu_0 given in
     /// dlambda), V = -W into bodies.velocity.
     unsigned int solve_with_bodies(double target, double dt, double time, FreeParticles &bodies,
-                                   Vector<double> &dlambda);
+                                   TrilinosWrappers::MPI::Vector &dlambda);
     /// The relative tolerance of the responses A^-1 R x inside the CG on S:
     /// below the outer one, so that the inexact S does not stall it.
     double      response_tolerance() const { return 0.1 * tolerance; }
@@ -138,6 +150,8 @@ namespace dlmfd
     MPI_Comm                          comm;
     Vector<double>                    lambda;
     Vector<double>                    inverse_schur_diagonal; // Jacobi for Uzawa, per unit dt
+    SchurMatrix                       schur_matrix;
+    TrilinosWrappers::MPI::Vector     jacobi; // inverse_schur_diagonal, distributed
     UzawaResult                       last_result;
 
     mutable TrilinosWrappers::MPI::Vector owned_scratch, ghosted_scratch;

@@ -4,7 +4,9 @@
 // (61)-(62) and the coupled solid temperature (63)-(65).
 #pragma once
 
+#include <deal.II/base/index_set.h>
 #include <deal.II/lac/linear_operator.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <functional>
@@ -24,11 +26,19 @@ namespace dlmfd
   LinearOperator<Vector<double>> multiplier_operator(unsigned int n,
                                                      std::function<void(Vector<double> &, const Vector<double> &)> vmult);
 
+  /// A LinearOperator on multiplier vectors distributed as @p owned.
+  LinearOperator<TrilinosWrappers::MPI::Vector> multiplier_operator(
+    const IndexSet &owned, MPI_Comm comm,
+    std::function<void(TrilinosWrappers::MPI::Vector &, const TrilinosWrappers::MPI::Vector &)> vmult);
+
   /// Solves A x = b by preconditioned CG from the given x until
   /// |b - A x|_2 <= target, and returns the iterations (0 if x meets the
   /// target already). Not converged in @p max_iterations: throws RunError
   /// with the one-line message failure(iterations, residual).
-  unsigned int uzawa_cg(const LinearOperator<Vector<double>> &A, const LinearOperator<Vector<double>> &P,
-                        Vector<double> &x, const Vector<double> &b, double target, unsigned int max_iterations,
+  /// VectorType: Vector<double> (small replicated problems) or
+  /// TrilinosWrappers::MPI::Vector (multipliers distributed by particle).
+  template <typename VectorType>
+  unsigned int uzawa_cg(const LinearOperator<VectorType> &A, const LinearOperator<VectorType> &P, VectorType &x,
+                        const VectorType &b, double target, unsigned int max_iterations,
                         const std::function<std::string(unsigned int, double)> &failure);
 } // namespace dlmfd
