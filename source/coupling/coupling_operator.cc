@@ -3,10 +3,29 @@
 
 
 #include <algorithm>
-#include <map>
 
 namespace dlmfd
 {
+  namespace
+  {
+    /// The entries sorted by (fluid DoF, multiplier DoF), the values of equal
+    /// pairs summed in the order of the points (a stable sort: the sums do
+    /// not depend on how the points were found).
+    std::vector<CouplingOperator::Entry> merge_duplicates(std::vector<CouplingOperator::Entry> entries)
+    {
+      std::stable_sort(entries.begin(), entries.end(), [](const auto &a, const auto &b) {
+        return a.fluid_dof < b.fluid_dof || (a.fluid_dof == b.fluid_dof && a.multiplier_dof < b.multiplier_dof);
+      });
+      std::vector<CouplingOperator::Entry> merged;
+      for (const auto &e : entries)
+        if (!merged.empty() && merged.back().fluid_dof == e.fluid_dof && merged.back().multiplier_dof == e.multiplier_dof)
+          merged.back().value += e.value;
+        else
+          merged.push_back(e);
+      return merged;
+    }
+  } // namespace
+
   CouplingOperator::CouplingOperator(const MultiplierSupport &multiplier, const DoFHandler<2> &fluid_dofs,
                                      const AffineConstraints<double> &fluid_constraints,
                                      const UniformCellLocator<2> &locator, MPI_Comm comm)
@@ -17,7 +36,18 @@ namespace dlmfd
     const auto &fe     = fluid_dofs.get_fe();
     const unsigned int n_fluid = fe.n_dofs_per_cell();
     std::vector<types::global_dof_index> fluid_dof_indices(n_fluid);
-    std::map<std::pair<types::global_dof_index, types::global_dof_index>, double> plain_map, condensed_map;
+    std::vector<Entry> condensed_per_point;
+    // the fluid element is FE_Q(1) or FE_Q(1)^2: its shape values at a point
+    // are the base element's, evaluated once per point, not per component
+    AssertThrow(fe.n_base_elements() == 1, ExcMessage("coupling: the fluid element must have one base element"));
+    const auto               &base = fe.base_element(0);
+    std::vector<unsigned int> component_of(n_fluid), base_dof_of(n_fluid);
+    for (unsigned int i = 0; i < n_fluid; ++i)
+      {
+        component_of[i] = fe.system_to_component_index(i).first;
+        base_dof_of[i]  = fe.system_to_base_index(i).second;
+      }
+    std::vector<double> base_values(base.n_dofs_per_cell());
 
     multiplier_mass.reinit(multiplier.n_dofs());
     unsigned int n_local_points = 0;
@@ -40,10 +70,12 @@ namespace dlmfd
                                                                location->cell->level(), location->cell->index(),
                                                                &fluid_dofs);
         fluid_cell->get_dof_indices(fluid_dof_indices);
+        for (unsigned int b = 0; b < base_values.size(); ++b)
+          base_values[b] = base.shape_value(b, location->reference);
         for (unsigned int i = 0; i < n_fluid; ++i)
           {
-            const unsigned int c_i = fe.system_to_component_index(i).first;
-            const double       phi = fe.shape_value(i, location->reference);
+            const unsigned int c_i = component_of[i];
+            const double       phi = base_values[base_dof_of[i]];
             if (phi == 0.)
               continue;
             for (unsigned int k = points.first_shape[q]; k < points.first_shape[q + 1]; ++k)
@@ -54,22 +86,18 @@ namespace dlmfd
                 const double v = phi * psi.value * w;
                 const auto   row = fluid_dof_indices[i];
                 per_point.push_back({row, psi.dof, v});
-                plain_map[{row, psi.dof}] += v;
                 if (!fluid_constraints.is_constrained(row))
-                  condensed_map[{row, psi.dof}] += v;
+                  condensed_per_point.push_back({row, psi.dof, v});
                 else if (const auto *entries = fluid_constraints.get_constraint_entries(row))
                   for (const auto &[master, a] : *entries) // periodic: to the master
-                    condensed_map[{master, psi.dof}] += a * v;
+                    condensed_per_point.push_back({master, psi.dof, a * v});
               }
           }
       }
-    for (const auto &[ij, v] : plain_map)
-      plain.push_back({ij.first, ij.second, v});
-    for (const auto &[ij, v] : condensed_map)
-      {
-        condensed.push_back({ij.first, ij.second, v});
-        spread_rows.push_back(ij.first);
-      }
+    plain     = merge_duplicates(per_point);
+    condensed = merge_duplicates(std::move(condensed_per_point));
+    for (const auto &e : condensed)
+      spread_rows.push_back(e.fluid_dof);
     spread_values.resize(condensed.size());
 
     n_total_points = Utilities::MPI::sum(n_local_points, comm);

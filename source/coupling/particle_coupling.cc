@@ -7,29 +7,13 @@
 
 namespace dlmfd
 {
-  namespace
-  {
-    std::vector<Particle> make_particles(const ParticleParameters &p)
-    {
-      std::vector<Particle> v;
-      for (const auto &d : p.particles)
-        {
-          v.emplace_back(d);
-          if (p.motion == ParticleParameters::Motion::fixed)
-            {
-              v.back().velocity         = Tensor<1, 2>();
-              v.back().angular_velocity = 0.;
-            }
-        }
-      return v;
-    }
-  } // namespace
 
   ParticleCoupling::ParticleCoupling(const Parameters &parameters, const FluidMesh<2> &mesh, FlowDiscretisation<2> &flow,
                                      TemperatureDiscretisation<2> &temperature)
     : parameters(parameters)
     , mesh(mesh)
-    , state(make_particles(parameters.particles))
+    , motion(parameters, mesh.cell_size())
+    , state(motion.particles())
     , locator(mesh)
     , collisions(parameters, mesh.cell_size())
     , comm(mesh.communicator())
@@ -70,13 +54,6 @@ namespace dlmfd
         temperature_disk = std::make_unique<LagrangianMesh<2, 2>>(state, sampling, mesh.cell_size(), 1);
       }
 
-    for (const auto &P : state)
-      {
-        old_velocity.push_back(P.velocity);
-        old_angular_velocity.push_back(P.angular_velocity);
-      }
-    acceleration.assign(state.size(), Tensor<1, 2>());
-    angular_acceleration.assign(state.size(), 0.);
     update_geometry();
   }
 
@@ -171,87 +148,30 @@ namespace dlmfd
           }
       }
 
-    FreeParticles bodies;
+    FreeParticles  bodies;
+    Vector<double> R_lambda;
     bodies.motions = &rigid_motions;
     bodies.blocks  = &rigid_blocks;
-    bodies.mass_over_dt.reinit(3 * state.size());
-    bodies.rhs.reinit(3 * state.size());
-    Vector<double> R_lambda;
     rigid_motions.apply_transpose(rigid->multiplier(), R_lambda);
-    for (unsigned int p = 0; p < state.size(); ++p)
-      {
-        const auto  &P       = state[p];
-        const double area    = P.area();
-        const double excess  = pp.density_ratio - 1.;
-        const double K[3]    = {excess * area, excess * area, excess * P.moment_of_inertia()};
-        const double V[3]    = {P.velocity[0], P.velocity[1], P.angular_velocity};
-        const double F[3]    = {excess * area * phys.froude * g_hat[0] - beta * T_integral[p] * g_hat[0],
-                                excess * area * phys.froude * g_hat[1] - beta * T_integral[p] * g_hat[1],
-                                -beta * T_moment[p]};
-        // a light particle (K < 0): the negative excess inertia with the
-        // acceleration of the last step, (V^n - V^{n-1})/dt. Implicit, it
-        // makes the fractional step unstable (the particle velocity
-        // oscillates with a growing amplitude, whatever dt: the pressure's
-        // added-mass reaction lags one step, doc/method.md)
-        const double V_old[3] = {old_velocity[p][0], old_velocity[p][1], old_angular_velocity[p]};
-        for (unsigned int k = 0; k < 3; ++k)
-          {
-            const unsigned int i        = 3 * p + k;
-            const double       implicit = std::max(K[k], 0.), lagged = std::min(K[k], 0.);
-            bodies.mass_over_dt(i)      = implicit / dt;
-            bodies.rhs(i) = F[k] - R_lambda(i) + implicit * V[k] / dt - lagged * (V[k] - V_old[k]) / dt;
-          }
-      }
+    motion.particle_equations(dt, R_lambda, T_integral, T_moment, bodies.mass_over_dt, bodies.rhs);
     rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
-    for (unsigned int p = 0; p < state.size(); ++p)
-      {
-        auto &P                 = state[p];
-        old_velocity[p]         = P.velocity;
-        old_angular_velocity[p] = P.angular_velocity;
-        P.velocity              = Tensor<1, 2>({bodies.velocity(3 * p), bodies.velocity(3 * p + 1)});
-        P.angular_velocity      = bodies.velocity(3 * p + 2);
-        // F^H sees U*: the multiplier does not depend on the short-range forces (Section 3.3)
-        acceleration[p]         = (P.velocity - old_velocity[p]) / dt;
-        angular_acceleration[p] = (P.angular_velocity - old_angular_velocity[p]) / dt;
-      }
+    motion.set_velocities(bodies.velocity, dt);
     // (72): U^{n+1} from U* with the lubrication and repulsive forces
-    collisions.step(state, old_velocity, dt);
+    collisions.step(state, motion.old_velocities(), dt);
   }
 
   void ParticleCoupling::move_particles(const double dt, const double time)
   {
     if (parameters.particles.motion == ParticleParameters::Motion::fixed)
       return;
-    const auto  &geometry = parameters.geometry;
-    const double h        = mesh.cell_size();
-    for (unsigned int p = 0; p < state.size(); ++p)
-      {
-        auto              &P = state[p];
-        const Tensor<1, 2> U = free_motion() ? 0.5 * (old_velocity[p] + P.velocity) : P.velocity;
-        const double       w = free_motion() ? 0.5 * (old_angular_velocity[p] + P.angular_velocity) : P.angular_velocity;
-        const Tensor<1, 2> step = dt * U;
-        char               m[320];
-        if (step.norm() > h)
-          {
-            std::snprintf(m, sizeof(m),
-                          "particle %u moved %.3g > one cell (h = %.3g) in one time step at t = %.6g "
-                          "(|U| = %.3g): reduce the time step",
-                          p, step.norm(), h, time, U.norm());
-            throw RunError(m);
-          }
-        P.center += step;
-        P.orientation += dt * w;
-        if (geometry.periodic_in_x)
-          P.center[0] -= geometry.length * std::floor(P.center[0] / geometry.length);
-      }
+    motion.move(dt, time);
     collisions.check_overlap(state, time, free_motion());
     update_positions();
   }
 
   void ParticleCoupling::shift_up(const double distance)
   {
-    for (auto &P : state)
-      P.center[1] += distance;
+    motion.shift_up(distance);
     shifted += distance;
     update_positions();
   }
@@ -277,48 +197,8 @@ namespace dlmfd
 
   std::vector<ParticleCoupling::Diagnostics> ParticleCoupling::diagnostics() const
   {
-    std::vector<Diagnostics> d(state.size());
-    const auto              &lambda  = rigid->multiplier();
-    const auto              &m       = rigid->coupling().lumped_mass();
-    const auto              &support = rigid->support();
-    for (unsigned int j = 0; j < lambda.size(); ++j)
-      {
-        auto &dp = d[support.particle_of_dof(j)];
-        dp.force[support.component_of_dof(j)] -= lambda(j) * m(j);
-        dp.torque -= lambda(j) * torque_weights(j);
-      }
-    for (unsigned int p = 0; p < state.size(); ++p)
-      {
-        // F^H = -int lambda + (M / rho_r) dU/dt: M / rho_r is the area in units of rho_f
-        d[p].force += state[p].area() * acceleration[p];
-        d[p].torque += state[p].moment_of_inertia() * angular_acceleration[p];
-      }
-    for (unsigned int p = 0; p < state.size(); ++p)
-      d[p].temperature = state[p].surface_temperature;
-    for (unsigned int p = 0; p < state.size() && collisions.last_force().size() == state.size(); ++p)
-      {
-        d[p].contact_force  = Tensor<1, 2>({collisions.last_force()[p][0], collisions.last_force()[p][1]});
-        d[p].contact_torque = collisions.last_force()[p][2];
-      }
-    if (thermal)
-      {
-        // Pe int_dP lambda_T
-        const auto &lt = thermal->multiplier();
-        const auto &mt = thermal->coupling().lumped_mass();
-        for (unsigned int j = 0; j < lt.size(); ++j)
-          d[surface->particle_of_dof(j)].heat += parameters.physics.peclet * lt(j) * mt(j);
-      }
-    if (solid)
-      {
-        const auto heat = solid->heat_to_fluid();
-        const auto mean = solid->mean_temperature();
-        for (unsigned int p = 0; p < state.size(); ++p)
-          {
-            d[p].heat        = heat[p];
-            d[p].temperature = mean[p];
-          }
-      }
-    return d;
+    return particle_diagnostics(motion, *rigid, torque_weights, collisions, thermal.get(), solid.get(),
+                                parameters.physics.peclet);
   }
 
   namespace

@@ -1,16 +1,21 @@
-// The particles in the FE fluid: their rigidity multiplier (on the disk
-// mesh or the paper's collocation elements), the particle sub-problem
-// (51)-(53) for particles that are held fixed, move as prescribed or move
-// freely, and, for a fixed surface temperature, the temperature multiplier on
-// the surface mesh, (60)-(62). The particles' state (centre, orientation,
-// velocities) lives here and is advanced by move_particles(); the multiplier
-// points follow the particles and are re-located after every move.
-// Diagnostics per particle: the hydrodynamic force F^H = -int_P lambda +
-// (M/rho_r) dU/dt and torque, and the heat the particle gives to the fluid,
-// Pe int lambda_T (in units of k_f (T_m - T_0)).
+// The particles in the fluid (either discretisation), along the data flow
+// of a step:
+// - their state and motion (particles/particle_motion.h);
+// - the rigidity multiplier on the disk mesh or the paper's collocation
+//   elements, and the particle sub-problem (51)-(53) for particles that are
+//   held fixed, move as prescribed or move freely (multiplier_constraint.h);
+// - the short-range forces (72) of the collision model, with its neighbour
+//   list (particles/collision_model.h);
+// - for a fixed surface temperature, the temperature multiplier on the
+//   surface mesh, (60)-(62); for a solid temperature, solid_temperature.h;
+// - the diagnostics per particle (particle_diagnostics.h) and the VTU of
+//   the Lagrangian meshes.
+// This class wires them together: the multiplier points follow the
+// particles and are re-located after every move.
 #pragma once
 
 #include <dlmfd/coupling/multiplier_constraint.h>
+#include <dlmfd/coupling/particle_diagnostics.h>
 #include <dlmfd/coupling/solid_temperature.h>
 #include <dlmfd/mesh/field_levels.h>
 #include <dlmfd/core/discretisation.h>
@@ -20,6 +25,7 @@
 #include <dlmfd/particles/collocation_elements.h>
 #include <dlmfd/particles/lagrangian_mesh.h>
 #include <dlmfd/particles/particle.h>
+#include <dlmfd/particles/particle_motion.h>
 
 #include <memory>
 #include <vector>
@@ -60,15 +66,7 @@ namespace dlmfd
     /// Moves every particle up by @p distance (the channel shift of Section 4.2).
     void shift_up(double distance);
 
-    struct Diagnostics
-    {
-      Tensor<1, 2> force;   // F^H = -int_P lambda + S_p dU/dt
-      double       torque = 0.;
-      double       heat   = 0.; // heat to the fluid per unit time, units k_f (T_m - T_0)
-      double       temperature = 0.; // T_b, or the mean solid temperature
-      Tensor<1, 2> contact_force;         // F^s of (72): lubrication and repulsion
-      double       contact_torque = 0.;
-    };
+    using Diagnostics = ParticleDiagnostics;
     std::vector<Diagnostics> diagnostics() const;
 
     const std::vector<Particle>  &particles() const { return state; }
@@ -86,12 +84,13 @@ namespace dlmfd
     void update_positions();
     /// The targets and rigid-body modes of the current positions.
     void update_geometry();
-    bool free_motion() const { return parameters.particles.motion == ParticleParameters::Motion::free; }
+    bool free_motion() const { return motion.free(); }
 
     const Parameters     &parameters;
     const FluidMesh<2>   &mesh;
-    std::vector<Particle> state;
-    UniformCellLocator<2> locator;
+    ParticleMotion         motion;
+    std::vector<Particle> &state; // motion's particles
+    UniformCellLocator<2>  locator;
 
     std::unique_ptr<LagrangianMesh<2, 2>> disk;        // rigidity multiplier on the disk mesh, or
     std::unique_ptr<CollocationElements>  collocation; // on the collocation elements
@@ -109,10 +108,6 @@ namespace dlmfd
     RigidMotions                rigid_motions; // R of (51)-(53)
     ParticleBlocks              rigid_blocks;  // A_pp of the rigidity multiplier
     CollisionModel              collisions;
-    std::vector<Tensor<1, 2>>   old_velocity;
-    std::vector<double>         old_angular_velocity;
-    std::vector<Tensor<1, 2>>   acceleration;
-    std::vector<double>         angular_acceleration;
     double                      shifted = 0.;
 
     std::vector<std::pair<double, std::string>> disk_series, surface_series, solid_series;

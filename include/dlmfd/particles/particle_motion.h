@@ -1,0 +1,66 @@
+// The particles' state and motion, shared by both discretisations (nothing
+// here knows the fluid): the particles (particle.h) with their velocities of
+// the last step and accelerations, the right-hand side of the particle
+// equations (52) for the multiplier sub-problem, and the move
+// X^{n+1} = X^n + dt (U^n + U^{n+1})/2 (the orientation alike) with its
+// checks.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+#include <dlmfd/particles/particle.h>
+
+#include <deal.II/lac/vector.h>
+
+#include <vector>
+
+namespace dlmfd
+{
+  class ParticleMotion
+  {
+  public:
+    /// The particles of the prm (held fixed: at rest).
+    ParticleMotion(const Parameters &parameters, double cell_size);
+
+    std::vector<Particle>       &particles() { return state; }
+    const std::vector<Particle> &particles() const { return state; }
+    bool free() const { return parameters.particles.motion == ParticleParameters::Motion::free; }
+
+    /// (52) of every free particle, K (V^{n+1} - V^n)/dt = F - R^T lambda^{n+1},
+    /// as the multiplier sub-problem takes it: K/dt (3 per particle) and
+    /// F - R^T lambda^n + K V^n/dt. F: gravity on the excess mass and the
+    /// buoyancy -beta (int_P T, int_P T g.(e_z x r)) of the temperature at
+    /// t^{n+1/2}. A light particle (K < 0) takes its negative excess inertia
+    /// with the last step's acceleration (V^n - V^{n-1})/dt: implicit, the
+    /// fractional step is unstable (the velocity oscillates with a growing
+    /// amplitude at any dt: the pressure's added-mass reaction lags one
+    /// step, doc/method.md).
+    void particle_equations(double dt, const Vector<double> &R_lambda, const std::vector<double> &T_integral,
+                            const std::vector<double> &T_moment, Vector<double> &mass_over_dt,
+                            Vector<double> &rhs) const;
+
+    /// V^{n+1} (U_x, U_y, omega per particle) of the multiplier sub-problem:
+    /// the last step's velocities become old, the accelerations are
+    /// recorded (F^H sees U*, before the short-range forces).
+    void set_velocities(const Vector<double> &V, double dt);
+
+    /// Moves every particle (free: the trapezoidal rule of (52); prescribed:
+    /// its given velocity), wrapping it into a periodic box. Throws
+    /// RunError if one moved more than a cell in a step.
+    void move(double dt, double time);
+    /// Moves every particle up by @p distance (the channel shift of Section 4.2).
+    void shift_up(double distance);
+
+    const std::vector<Tensor<1, 2>> &old_velocities() const { return old_velocity; }
+    const Tensor<1, 2>              &acceleration(unsigned int p) const { return linear_acceleration[p]; }
+    double angular_acceleration(unsigned int p) const { return rotational_acceleration[p]; }
+
+  private:
+    const Parameters         &parameters;
+    double                    h;
+    std::vector<Particle>     state;
+    std::vector<Tensor<1, 2>> old_velocity;
+    std::vector<double>       old_angular_velocity;
+    std::vector<Tensor<1, 2>> linear_acceleration;
+    std::vector<double>       rotational_acceleration;
+  };
+} // namespace dlmfd
