@@ -40,13 +40,8 @@ namespace dlmfd
   void MultiplierConstraint::update_geometry()
   {
     C = std::make_unique<CouplingOperator>(multiplier_support, *field.dof_handler, *field.constraints, locator, comm);
-    // Jacobi preconditioner of the Schur complement (per unit dt)
-    ghosted_scratch        = *field.inverse_lumped_mass;
-    inverse_schur_diagonal = C->schur_diagonal(ghosted_scratch);
-    for (auto &d : inverse_schur_diagonal)
-      d = d > 0 ? 1. / d : 0.;
     schur_matrix.reinit(*C, multiplier_support, field, comm);
-    schur_matrix.restrict_to_owned(inverse_schur_diagonal, jacobi);
+    local_inverse.initialize(schur_matrix.matrix());
   }
 
   void MultiplierConstraint::add_old_multiplier_force(TrilinosWrappers::MPI::Vector &f) const
@@ -83,8 +78,7 @@ namespace dlmfd
   }
 
   unsigned int MultiplierConstraint::solve(const TrilinosWrappers::MPI::Vector &b, const double target,
-                                           const double dt, const double time, TrilinosWrappers::MPI::Vector &x,
-                                           const ParticleBlocks *blocks) const
+                                           const double dt, const double time, TrilinosWrappers::MPI::Vector &x) const
   {
     using VectorType = TrilinosWrappers::MPI::Vector;
     const IndexSet &owned = schur_matrix.owned_dofs();
@@ -92,16 +86,9 @@ namespace dlmfd
       schur_matrix.vmult(Av, v);
       Av *= dt;
     });
-    // block Jacobi on the particles' own blocks, or Jacobi P = diag(A)
-    const auto precondition = multiplier_operator(owned, comm, [this, dt, blocks](VectorType &z, const VectorType &r) {
-      if (blocks)
-        blocks->apply_inverse(r, z, dt);
-      else
-        {
-          z = r;
-          z.scale(jacobi);
-          z /= dt;
-        }
+    const auto precondition = multiplier_operator(owned, comm, [this, dt](VectorType &z, const VectorType &r) {
+      local_inverse.vmult(z, r);
+      z /= dt;
     });
     return uzawa_cg(schur, precondition, x, b, target, max_iterations,
                     [&](const unsigned int k, const double residual) {
@@ -154,15 +141,16 @@ namespace dlmfd
         }
     }
 
-    // A^-1 R x from the first guess A_bd^-1 R x (exact for a particle whose
-    // points share no fluid node with another's)
+    // A^-1 R x from the first guess A_loc^-1 R x (exact on one rank, and
+    // for the particles whose points share no fluid node with a particle
+    // of another rank)
     auto solve_response = [&](const Vector<double> &x, VectorType &y, const double response_target) {
       VectorType Rx(owned, comm);
       y.reinit(owned, comm);
       R.apply(x, Rx);
-      blocks.apply_inverse(Rx, y, dt);
-      iterations += solve(Rx, response_target < 0 ? response_tolerance() * Rx.l2_norm() : response_target, dt, time, y,
-                          &blocks);
+      local_inverse.vmult(y, Rx);
+      y /= dt;
+      iterations += solve(Rx, response_target < 0 ? response_tolerance() * Rx.l2_norm() : response_target, dt, time, y);
     };
     // S x = R^T A^-1 R x + K/dt x
     const auto S = [&](Vector<double> &Sx, const Vector<double> &x) {
@@ -230,7 +218,7 @@ namespace dlmfd
             {
               const double w = R.weight(j, k);
               RR[3 * R.particle_of_dof()[j] + k] += w * w;
-              RDR[3 * R.particle_of_dof()[j] + k] += w * w * inverse_schur_diagonal(j) / dt;
+              RDR[3 * R.particle_of_dof()[j] + k] += w * w / (schur_matrix.diagonal()(j) * dt);
             }
         for (unsigned int i = 0; i < 3 * N; ++i)
           {
@@ -243,7 +231,7 @@ namespace dlmfd
     TrilinosWrappers::MPI::Vector r_owned, dlambda_owned(schur_matrix.owned_dofs(), comm);
     schur_matrix.restrict_to_owned(r, r_owned);
     const bool   free = bodies && bodies->motions->n_particles() > 0;
-    unsigned int k    = solve(r_owned, target, dt, time, dlambda_owned, free ? bodies->blocks : nullptr);
+    unsigned int k    = solve(r_owned, target, dt, time, dlambda_owned);
     if (free)
       k += solve_with_bodies(target, dt, time, *bodies, dlambda_owned);
     const Vector<double> dlambda(dlambda_owned); // gathered on every rank

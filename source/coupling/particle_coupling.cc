@@ -74,7 +74,7 @@ namespace dlmfd
         // the rigid motions R of the free particles, and the particles' own
         // blocks of the multiplier's Schur complement
         rigid_motions.reinit(rigid->support(), C.lumped_mass(), torque_weights, state.size(), rigid->schur());
-        rigid_blocks.update(rigid->schur(), rigid->support(), state.size());
+        rigid_blocks.update(rigid->schur(), rigid->support());
       }
     if (thermal)
       // (62): int_dP T_b zeta

@@ -1,4 +1,7 @@
+#include <dlmfd/core/input_error.h>
 #include <dlmfd/coupling/schur_matrix.h>
+
+#include <cstdio>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
@@ -62,6 +65,29 @@ namespace dlmfd
 
     // A = C^T diag(M_L^-1) C (M_L^-1 = 0 on constrained rows: they carry no entries anyway)
     coupling.Tmmult(A, coupling, *field.inverse_lumped_mass);
+
+    // the diagonal, and a DoF the constraint cannot reach (collectively:
+    // every rank stops with the same line)
+    TrilinosWrappers::MPI::Vector d(owned, comm);
+    double                       *d_values = d.trilinos_vector()[0];
+    long                          empty    = -1;
+    for (unsigned int l = 0; l < owned_indices.size(); ++l)
+      {
+        d_values[l] = A.diag_element(owned_indices[l]);
+        if (!(d_values[l] > 0.) && empty < 0)
+          empty = owned_indices[l];
+      }
+    empty = Utilities::MPI::max(empty, comm);
+    if (empty >= 0)
+      {
+        char m[256];
+        std::snprintf(m, sizeof(m),
+                      "multiplier DoF %ld of particle %u couples to no free fluid node (its points touch only "
+                      "Dirichlet nodes: a particle on or beyond a wall)",
+                      empty, support.particle_of_dof(empty));
+        throw RunError(m);
+      }
+    diagonal_values = Vector<double>(d);
   }
 
   void SchurMatrix::vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const

@@ -91,7 +91,7 @@ int main(int argc, char **argv)
 
       // the blocks: A_bd^-1 A v = v on a particle's DoFs
       ParticleBlocks blocks;
-      blocks.update(A, constraint.support(), coupling.particles().size());
+      blocks.update(A, constraint.support());
       double block_error = 0.;
       for (const unsigned int p_test : {0u, 5u, 11u})
         {

@@ -91,7 +91,7 @@ namespace dlmfd
   struct FreeParticles
   {
     const RigidMotions       *motions = nullptr;
-    const ParticleBlocks     *blocks  = nullptr; // A_pp of each particle, factorised
+    const ParticleBlocks     *blocks  = nullptr; // blockdiag(A_pp), factorised
     Vector<double>            mass_over_dt; // K/dt per particle and mode (3N)
     Vector<double>            rhs;          // F - R^T lambda^n + K V^n/dt
     Vector<double>            velocity;     // V^{n+1}: the result
@@ -128,9 +128,9 @@ namespace dlmfd
     /// dt M_L^-1 C v as a ghosted fluid vector (constraints distributed).
     void correction(const Vector<double> &v, double dt, TrilinosWrappers::MPI::Vector &ghosted) const;
     /// Uzawa CG on dt A x = b from the given x, to |b - dt A x| <= target,
-    /// with the particle blocks' inverse as preconditioner (or Jacobi if null).
+    /// preconditioned by the exact inverse of each rank's part of A.
     unsigned int solve(const TrilinosWrappers::MPI::Vector &b, double target, double dt, double time,
-                       TrilinosWrappers::MPI::Vector &x, const ParticleBlocks *blocks = nullptr) const;
+                       TrilinosWrappers::MPI::Vector &x) const;
     /// The free particles' part: dlambda = mu_0 - A^-1 R W (mu_0 given in
     /// dlambda), V = -W into bodies.velocity.
     unsigned int solve_with_bodies(double target, double dt, double time, FreeParticles &bodies,
@@ -149,9 +149,10 @@ namespace dlmfd
     unsigned int                      max_iterations;
     MPI_Comm                          comm;
     Vector<double>                    lambda;
-    Vector<double>                    inverse_schur_diagonal; // Jacobi for Uzawa, per unit dt
     SchurMatrix                       schur_matrix;
-    TrilinosWrappers::MPI::Vector     jacobi; // inverse_schur_diagonal, distributed
+    // the Uzawa preconditioner: A restricted to this rank's multiplier DoFs,
+    // factorised (block Jacobi over the ranks; on one rank A^-1 itself)
+    TrilinosWrappers::PreconditionBlockwiseDirect local_inverse;
     UzawaResult                       last_result;
 
     mutable TrilinosWrappers::MPI::Vector owned_scratch, ghosted_scratch;

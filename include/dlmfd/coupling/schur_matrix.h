@@ -29,6 +29,10 @@
 // a tie). So per-particle work (the blocks A_pp, R^T lambda, the particle's
 // forces) needs no communication, and the result does not depend on which
 // rank does it.
+//
+// A multiplier DoF whose coupling points touch Dirichlet nodes only has an
+// empty row: the constraint cannot act there, and the run stops with a line
+// naming the particle.
 #pragma once
 
 #include <dlmfd/coupling/coupling_operator.h>
@@ -63,6 +67,9 @@ namespace dlmfd
     unsigned int owner(const unsigned int p) const { return particle_owner[p]; }
     MPI_Comm     communicator() const { return comm; }
 
+    /// The diagonal of A on every rank.
+    const Vector<double> &diagonal() const { return diagonal_values; }
+
     /// A distributed vector with this rank's entries of the replicated @p src.
     void restrict_to_owned(const Vector<double> &src, TrilinosWrappers::MPI::Vector &dst) const;
 
@@ -72,5 +79,6 @@ namespace dlmfd
     std::vector<types::global_dof_index> owned_indices;
     std::vector<unsigned int>            particle_owner;
     TrilinosWrappers::SparseMatrix       A;
+    Vector<double>                       diagonal_values;
   };
 } // namespace dlmfd
