@@ -204,8 +204,9 @@ namespace dlmfd
     r -= s;
 
     // scale: the size C^T x would have if x were not constrained
-    solution_owned      = *field.new_solution;
-    const double x_size = solution_owned.linfty_norm();
+    // (the max over the owned and ghost entries: the ghosts are copies)
+    double x_size = 0.;
+    field.new_solution->trilinos_vector().NormInf(&x_size);
     double       scale  = std::max({g.l2_norm(), C->lumped_mass().l2_norm() * x_size, 1e-300});
     if (bodies)
       {
@@ -240,9 +241,20 @@ namespace dlmfd
     if (dlambda.linfty_norm() > 0)
       {
         correction(dlambda, dt, ghosted_scratch); // leaves dt M_L^-1 C dlambda in owned_scratch too
-        solution_owned = *field.new_solution;
-        solution_owned += owned_scratch;
-        *field.new_solution = solution_owned;
+        if (field.new_solution->trilinos_vector().Map().SameAs(ghosted_scratch.trilinos_vector().Map()))
+          {
+            // the ghosted correction added entry by entry: owned and ghost
+            // entries alike, no exchange (an owned copy would plan one)
+            const int error =
+              field.new_solution->trilinos_vector().Update(1., ghosted_scratch.trilinos_vector(), 1.);
+            AssertThrow(error == 0, ExcMessage("the multiplier correction of the field failed"));
+          }
+        else
+          {
+            solution_owned = *field.new_solution;
+            solution_owned += owned_scratch;
+            *field.new_solution = solution_owned;
+          }
         lambda += dlambda;
       }
 
