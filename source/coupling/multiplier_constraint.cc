@@ -41,7 +41,10 @@ namespace dlmfd
   {
     C = std::make_unique<CouplingOperator>(multiplier_support, *field.dof_handler, *field.constraints, locator, comm);
     schur_matrix.reinit(*C, multiplier_support, field, comm);
-    local_inverse.initialize(schur_matrix.matrix());
+    // overlap 1: each rank's block takes the rows one coupling away, so that
+    // particles that share fluid nodes with a particle of another rank are
+    // not cut apart (N = 800 on 2 ranks: 46 -> 9 Uzawa iterations per step)
+    local_inverse.initialize(schur_matrix.matrix(), TrilinosWrappers::PreconditionBlockwiseDirect::AdditionalData(1));
   }
 
   void MultiplierConstraint::add_old_multiplier_force(TrilinosWrappers::MPI::Vector &f) const
