@@ -43,7 +43,7 @@ namespace dlmfd
     schur_matrix.reinit(*C, multiplier_support, field, comm);
     // overlap 1: each rank's block takes the rows one coupling away, so that
     // particles that share fluid nodes with a particle of another rank are
-    // not cut apart (N = 800 on 2 ranks: 46 -> 9 Uzawa iterations per step)
+    // not cut apart (the iterations this saves: doc/method.md)
     local_inverse.initialize(schur_matrix.matrix(), TrilinosWrappers::PreconditionBlockwiseDirect::AdditionalData(1));
   }
 

@@ -6,8 +6,9 @@
 // i.e. (51)+(53) for the rigidity multiplier (g the rigid-body velocity) and
 // (61)-(62) for the surface temperature (g = T_b int psi_j). Eliminating
 // x^{n+1} leaves the Schur problem A dlambda = g - C^T x*, A = dt C^T M_L^-1 C,
-// solved by Uzawa CG (Glowinski et al. 1999): CG on the multiplier, one
-// spread-scale-sample per iteration. The old multiplier lambda^n stays on
+// solved by Uzawa CG (Glowinski et al. 1999): CG on the multiplier, with A
+// assembled (schur_matrix.h), so that an iteration is a sparse product over
+// the multiplier DoFs. The old multiplier lambda^n stays on
 // the right of the field's own step (49)/(60): add_old_multiplier_force().
 //
 // Freely moving particles add their velocities V = (U, omega) as unknowns:
@@ -27,14 +28,15 @@
 // R^T A^-1 R is the discrete mass of the fluid the particle drags, per dt, so
 // S is regular for every rho_r > 0: neutrally buoyant (K = 0) and light
 // (K < 0) particles included. Each application of S is one Uzawa CG. The
-// Uzawa CGs are preconditioned by the inverse of A's diagonal blocks A_pp,
-// one per particle (particle_blocks.h), and the CG on S by its exact 3 x 3
-// blocks R_p^T A_pp^-1 R_p + K_p/dt. A couples two particles only where
-// their multiplier points share a fluid node, so for particles apart from
-// each other both preconditioners are exact: every CG takes one iteration.
-// The blocks also give the first guess A_pp^-1 R_p V_p of each response.
+// Uzawa CGs are preconditioned by the sparse factorisation of each rank's
+// part of A (with one layer of overlap; on one rank A^-1 itself, so that
+// they take one iteration), which also gives the first guess of every
+// response A^-1 R x. The CG on S is preconditioned by its exact 3 x 3
+// blocks R_p^T A_pp^-1 R_p + K_p/dt (particle_blocks.h): A couples two
+// particles only where their multiplier points share a fluid node, so for a
+// particle apart from the others its block is exact.
 //
-// A is assembled and distributed by particle (schur_matrix.h): the Uzawa
+// A is distributed by particle (schur_matrix.h): the Uzawa
 // CGs run on distributed multiplier vectors, the CG on S on the 3N
 // velocities, which every rank holds (R^T x is a sum over each particle's
 // DoFs on its owner, then one reduction of 3N numbers). The multiplier lambda
@@ -151,7 +153,8 @@ namespace dlmfd
     Vector<double>                    lambda;
     SchurMatrix                       schur_matrix;
     // the Uzawa preconditioner: A restricted to this rank's multiplier DoFs,
-    // factorised (block Jacobi over the ranks; on one rank A^-1 itself)
+    // and one overlap layer, factorised (additive Schwarz over the ranks; on
+    // one rank A^-1 itself)
     TrilinosWrappers::PreconditionBlockwiseDirect local_inverse;
     UzawaResult                       last_result;
 

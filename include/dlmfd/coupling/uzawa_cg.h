@@ -1,6 +1,6 @@
 // Uzawa CG: deal.II's SolverCG on a LinearOperator over multiplier vectors.
 // One routine for every multiplier problem of the code: the rigidity
-// multiplier (51)+(53), its particle blocks, the surface temperature
+// multiplier (51)+(53) and its particle velocities, the surface temperature
 // (61)-(62) and the coupled solid temperature (63)-(65).
 #pragma once
 
