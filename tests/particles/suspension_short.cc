@@ -2,7 +2,7 @@
 // Couette cell 8 x 4 at h = a/4 with 10 random free particles (area fraction
 // 0.25) and the lubrication collision model, 20 steps. The same digits on 1
 // and 2 ranks (the .output files are identical): the random placement, the
-// particle step (block-Jacobi Uzawa, the CG on the particle velocities) and
+// particle step (the Uzawa CG on the assembled A, the CG on the velocities) and
 // the collision sub-step do not depend on the partition. Also: the rigidity
 // constraint after every step, and the largest Uzawa count.
 #include <dlmfd/simulation/simulation.h>
