@@ -5,7 +5,6 @@
 
 #include <cstdio>
 
-#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/full_matrix.h>
 
 #include <algorithm>
@@ -25,13 +24,12 @@ namespace dlmfd
     , comm(comm)
     , lambda(multiplier.n_dofs())
   {
-    IndexSet relevant;
-    DoFTools::extract_locally_relevant_dofs(*field.dof_handler, relevant);
     owned_scratch.reinit(field.dof_handler->locally_owned_dofs(), comm);
-    solution_owned.reinit(field.dof_handler->locally_owned_dofs(), comm);
-    ghosted_scratch.reinit(field.dof_handler->locally_owned_dofs(), relevant, comm);
-    // the owned -> ghosted exchange of every Uzawa iteration, planned once
-    // (an assignment between the two layouts would plan it every time)
+    // laid out like the field's new solution, so that the correction adds to
+    // it entry by entry, ghosts included
+    ghosted_scratch.reinit(*field.new_solution);
+    // the owned -> ghosted exchange of every correction, planned once (an
+    // assignment between the two layouts would plan it every time)
     owned_to_ghosted =
       std::make_unique<Epetra_Import>(ghosted_scratch.trilinos_vector().Map(), owned_scratch.trilinos_vector().Map());
     update_geometry();
@@ -52,21 +50,16 @@ namespace dlmfd
     C->spread(lambda, f);
   }
 
-  void MultiplierConstraint::correction(const Vector<double> &v, const double dt,
-                                        TrilinosWrappers::MPI::Vector &ghosted) const
+  void MultiplierConstraint::correction(const Vector<double> &v, const double dt) const
   {
     owned_scratch = 0.;
     C->spread(v, owned_scratch);
     owned_scratch.scale(*field.inverse_lumped_mass);
     owned_scratch *= dt;
     field.homogeneous_constraints->distribute(owned_scratch); // periodic copies
-    if (&ghosted == &ghosted_scratch)
-      {
-        const int error = ghosted.trilinos_vector().Import(owned_scratch.trilinos_vector(), *owned_to_ghosted, Insert);
-        AssertThrow(error == 0, ExcMessage("the ghost exchange of a multiplier correction failed"));
-      }
-    else
-      ghosted = owned_scratch;
+    const int error =
+      ghosted_scratch.trilinos_vector().Import(owned_scratch.trilinos_vector(), *owned_to_ghosted, Insert);
+    AssertThrow(error == 0, ExcMessage("the ghost exchange of a multiplier correction failed"));
   }
 
   std::string MultiplierConstraint::failure_message(const unsigned int iterations, const double residual,
@@ -243,21 +236,11 @@ namespace dlmfd
     // x^{n+1} = x* + dt M_L^-1 C dlambda, lambda^{n+1} = lambda^n + dlambda
     if (dlambda.linfty_norm() > 0)
       {
-        correction(dlambda, dt, ghosted_scratch); // leaves dt M_L^-1 C dlambda in owned_scratch too
-        if (field.new_solution->trilinos_vector().Map().SameAs(ghosted_scratch.trilinos_vector().Map()))
-          {
-            // the ghosted correction added entry by entry: owned and ghost
-            // entries alike, no exchange (an owned copy would plan one)
-            const int error =
-              field.new_solution->trilinos_vector().Update(1., ghosted_scratch.trilinos_vector(), 1.);
-            AssertThrow(error == 0, ExcMessage("the multiplier correction of the field failed"));
-          }
-        else
-          {
-            solution_owned = *field.new_solution;
-            solution_owned += owned_scratch;
-            *field.new_solution = solution_owned;
-          }
+        // added entry by entry, owned and ghost entries alike (the ghosts
+        // are copies on both sides): no exchange
+        correction(dlambda, dt);
+        const int error = field.new_solution->trilinos_vector().Update(1., ghosted_scratch.trilinos_vector(), 1.);
+        AssertThrow(error == 0, ExcMessage("the multiplier correction of the field failed"));
         lambda += dlambda;
       }
 

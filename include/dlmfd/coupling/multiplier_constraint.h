@@ -127,8 +127,8 @@ namespace dlmfd
     const UzawaResult       &last() const { return last_result; }
 
   private:
-    /// dt M_L^-1 C v as a ghosted fluid vector (constraints distributed).
-    void correction(const Vector<double> &v, double dt, TrilinosWrappers::MPI::Vector &ghosted) const;
+    /// dt M_L^-1 C v into ghosted_scratch (constraints distributed).
+    void correction(const Vector<double> &v, double dt) const;
     /// Uzawa CG on dt A x = b from the given x, to |b - dt A x| <= target,
     /// preconditioned by the exact inverse of each rank's part of A.
     unsigned int solve(const TrilinosWrappers::MPI::Vector &b, double target, double dt, double time,
@@ -159,7 +159,6 @@ namespace dlmfd
     UzawaResult                       last_result;
 
     mutable TrilinosWrappers::MPI::Vector owned_scratch, ghosted_scratch;
-    TrilinosWrappers::MPI::Vector         solution_owned;
     std::unique_ptr<Epetra_Import>        owned_to_ghosted;
   };
 } // namespace dlmfd
