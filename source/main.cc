@@ -1,6 +1,6 @@
 // dlmfd: run a case from a deal.II parameter file.
 //
-//   dlmfd [--set "subsection/entry=value"]... case.prm
+//   dlmfd [--resume] [--set "subsection/entry=value"]... case.prm
 //   dlmfd --help | --print-parameters
 //
 // Every error the input or the run can cause ends with one line on stderr
@@ -19,11 +19,14 @@
 namespace
 {
   const char *usage =
-    "usage: dlmfd [--set \"subsection/entry=value\"]... case.prm\n"
+    "usage: dlmfd [--resume] [--set \"subsection/entry=value\"]... case.prm\n"
     "       dlmfd --help | --print-parameters\n"
     "\n"
     "Runs the case described by the deal.II parameter file case.prm. --set overrides\n"
     "one entry after the file is read (repeatable; e.g. --set \"physics/Grashof number=1e4\").\n"
+    "--resume continues from the newest checkpoint in the case's output directory (the\n"
+    "end time, the output and the checkpoint entries may change; nothing else). SIGTERM,\n"
+    "SIGINT or SIGUSR1 stop a run after the current step with a checkpoint (exit code 0).\n"
     "The entries, their documentation and defaults:\n";
 
   void print_parameters(std::ostream &out)
@@ -47,6 +50,7 @@ int main(int argc, char **argv)
     {
       std::vector<std::string> overrides;
       std::string              file;
+      bool                     resume = false;
       for (int i = 1; i < argc; ++i)
         {
           const std::string a = argv[i];
@@ -65,7 +69,9 @@ int main(int argc, char **argv)
                 print_parameters(std::cout);
               return 0;
             }
-          if (a == "--set")
+          if (a == "--resume")
+            resume = true;
+          else if (a == "--set")
             {
               if (i + 1 >= argc)
                 throw dlmfd::InputError("--set needs an argument \"subsection/entry=value\"");
@@ -84,7 +90,7 @@ int main(int argc, char **argv)
       dealii::ParameterHandler prm;
       const dlmfd::Parameters  parameters = dlmfd::read_parameters(prm, file, overrides);
 
-      simulation = std::make_unique<dlmfd::Simulation<DLMFD_DIMENSION>>(parameters, comm);
+      simulation = std::make_unique<dlmfd::Simulation<DLMFD_DIMENSION>>(parameters, comm, resume);
       simulation->run();
     }
   catch (const dlmfd::InputError &e)

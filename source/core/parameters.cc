@@ -1,5 +1,7 @@
 #include <dlmfd/core/input_error.h>
 #include <dlmfd/core/parameters.h>
+
+#include <boost/crc.hpp>
 #include <dlmfd/particles/random_configuration.h>
 
 #include <deal.II/base/exceptions.h>
@@ -241,6 +243,13 @@ namespace dlmfd
                       "falls below this; 0 switches the test off.");
     prm.declare_entry("output interval", "10", Patterns::Integer(1),
                       "Write statistics (and VTU) every this many steps.");
+    prm.declare_entry("checkpoint interval", "0", Patterns::Integer(0),
+                      "Write a checkpoint (output directory/checkpoint-<step>) every this many steps; 0: "
+                      "only at the end of the run and when stopped by SIGTERM, SIGINT or SIGUSR1. The "
+                      "newest two are kept; dlmfd --resume continues from the newest.");
+    prm.declare_entry("checkpoint wall interval", "0", Patterns::Double(0., max_double),
+                      "Also write a checkpoint whenever this many minutes of wall time have passed "
+                      "since the last one; 0: off.");
     prm.leave_subsection();
   }
   void TimeParameters::parse_parameters(ParameterHandler &prm)
@@ -250,6 +259,8 @@ namespace dlmfd
     end_time               = prm.get_double("end time");
     steady_state_tolerance = prm.get_double("steady state tolerance");
     output_interval        = prm.get_integer("output interval");
+    checkpoint_interval    = prm.get_integer("checkpoint interval");
+    checkpoint_wall_interval = prm.get_double("checkpoint wall interval");
     prm.leave_subsection();
   }
 
@@ -761,6 +772,43 @@ namespace dlmfd
         throw InputError(file + ": " + e.what());
       }
     p.check(file);
+    p.entries = flatten(prm);
+    // the particles themselves (from a file or a random placement): exact digits
+    std::ostringstream particles;
+    particles << std::hexfloat;
+    for (const auto &d : p.particles.particles)
+      particles << d.center << ' ' << d.radius << ' ' << d.velocity << ' ' << d.angular_velocity << ' '
+                << d.surface_temperature << ';';
+    boost::crc_32_type crc;
+    crc.process_bytes(particles.str().data(), particles.str().size());
+    p.entries.push_back("particles/(the particles) = " + std::to_string(p.particles.particles.size()) +
+                        " particles, CRC-32 " + std::to_string(crc.checksum()));
     return p;
+  }
+
+  std::vector<std::string> flatten(const ParameterHandler &prm)
+  {
+    std::ostringstream printed;
+    prm.print_parameters(printed, ParameterHandler::ShortPRM);
+    std::istringstream       in(printed.str());
+    std::vector<std::string> path, entries;
+    for (std::string line; std::getline(in, line);)
+      {
+        line = Utilities::trim(line);
+        if (line.rfind("subsection ", 0) == 0)
+          path.push_back(Utilities::trim(line.substr(11)));
+        else if (line == "end" && !path.empty())
+          path.pop_back();
+        else if (line.rfind("set ", 0) == 0)
+          {
+            const auto  eq    = line.find('=');
+            std::string entry = Utilities::trim(line.substr(4, eq - 4));
+            std::string full;
+            for (const auto &s : path)
+              full += s + "/";
+            entries.push_back(full + entry + " = " + Utilities::trim(line.substr(eq + 1)));
+          }
+      }
+    return entries;
   }
 } // namespace dlmfd

@@ -195,6 +195,64 @@ namespace dlmfd
     update_geometry();
   }
 
+  namespace
+  {
+    void save_series(StateWriter &out, const std::string &name, const std::vector<std::pair<double, std::string>> &series)
+    {
+      std::vector<double>      times;
+      std::vector<std::string> files;
+      for (const auto &[t, f] : series)
+        {
+          times.push_back(t);
+          files.push_back(f);
+        }
+      out.write(name + "_times", times);
+      out.write(name + "_files", files);
+    }
+
+    std::vector<std::pair<double, std::string>> load_series(StateReader &in, const std::string &name)
+    {
+      const auto times = in.doubles(name + "_times");
+      const auto files = in.strings(name + "_files");
+      if (times.size() != files.size())
+        throw RunError(in.file_name() + ": the output series <" + name + "> has " + std::to_string(times.size()) +
+                       " times but " + std::to_string(files.size()) + " files");
+      std::vector<std::pair<double, std::string>> series;
+      for (unsigned int i = 0; i < times.size(); ++i)
+        series.emplace_back(times[i], files[i]);
+      return series;
+    }
+  } // namespace
+
+  void ParticleCoupling::save(StateWriter &out) const
+  {
+    motion.save(out);
+    rigid->save(out);
+    if (thermal)
+      thermal->save(out);
+    if (solid)
+      solid->save(out);
+    out.write("channel_shift", shifted);
+    save_series(out, "disk_series", disk_series);
+    save_series(out, "surface_series", surface_series);
+    save_series(out, "solid_series", solid_series);
+  }
+
+  void ParticleCoupling::load(StateReader &in)
+  {
+    motion.load(in);
+    rigid->load(in);
+    if (thermal)
+      thermal->load(in);
+    if (solid)
+      solid->load(in);
+    shifted        = in.scalar("channel_shift");
+    disk_series    = load_series(in, "disk_series");
+    surface_series = load_series(in, "surface_series");
+    solid_series   = load_series(in, "solid_series");
+    update_positions();
+  }
+
   std::vector<ParticleCoupling::Diagnostics> ParticleCoupling::diagnostics() const
   {
     return particle_diagnostics(motion, *rigid, torque_weights, collisions, thermal.get(), solid.get(),

@@ -500,4 +500,21 @@ namespace dlmfd
       defect = std::max(defect, std::abs(s(j) - d(j)) / C->lumped_mass()(j));
     return defect;
   }
+
+  void SolidTemperature::save(StateWriter &out) const
+  {
+    out.write("solid_temperature", T_s);
+    out.write("solid_temperature_old", T_s_old);
+    out.write("solid_temperature_multiplier", lambda);
+    multiplier_oscillation.save(out, "solid_temperature_oscillation");
+  }
+
+  void SolidTemperature::load(StateReader &in)
+  {
+    in.read("solid_temperature", T_s);
+    in.read("solid_temperature_old", T_s_old);
+    in.read("solid_temperature_multiplier", lambda);
+    multiplier_oscillation.load(in, "solid_temperature_oscillation");
+    T_s_new = T_s;
+  }
 } // namespace dlmfd

@@ -103,4 +103,45 @@ namespace dlmfd
     for (auto &P : state)
       P.center[1] += distance;
   }
+
+  void ParticleMotion::save(StateWriter &out) const
+  {
+    std::vector<Tensor<1, 2>> centres, velocities;
+    std::vector<double>       orientations, angular_velocities;
+    for (const auto &P : state)
+      {
+        centres.push_back(P.center);
+        velocities.push_back(P.velocity);
+        orientations.push_back(P.orientation);
+        angular_velocities.push_back(P.angular_velocity);
+      }
+    out.write("particle_centres", centres);
+    out.write("particle_orientations", orientations);
+    out.write("particle_velocities", velocities);
+    out.write("particle_angular_velocities", angular_velocities);
+    out.write("particle_old_velocities", old_velocity);
+    out.write("particle_old_angular_velocities", old_angular_velocity);
+    out.write("particle_accelerations", linear_acceleration);
+    out.write("particle_angular_accelerations", rotational_acceleration);
+  }
+
+  void ParticleMotion::load(StateReader &in)
+  {
+    const long n        = state.size();
+    const auto centres  = in.tensors("particle_centres", n);
+    const auto angles   = in.doubles("particle_orientations", n);
+    const auto velocity = in.tensors("particle_velocities", n);
+    const auto spin     = in.doubles("particle_angular_velocities", n);
+    for (unsigned int p = 0; p < state.size(); ++p)
+      {
+        state[p].center           = Point<2>(centres[p]);
+        state[p].orientation      = angles[p];
+        state[p].velocity         = velocity[p];
+        state[p].angular_velocity = spin[p];
+      }
+    old_velocity            = in.tensors("particle_old_velocities", n);
+    old_angular_velocity    = in.doubles("particle_old_angular_velocities", n);
+    linear_acceleration     = in.tensors("particle_accelerations", n);
+    rotational_acceleration = in.doubles("particle_angular_accelerations", n);
+  }
 } // namespace dlmfd

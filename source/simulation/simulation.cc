@@ -1,6 +1,7 @@
 #include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
 #include <dlmfd/simulation/simulation.h>
+#include <dlmfd/simulation/stop_signals.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -37,13 +38,15 @@ namespace dlmfd
   } // namespace
 
   template <int dim>
-  Simulation<dim>::Simulation(const Parameters &parameters, MPI_Comm comm)
+  Simulation<dim>::Simulation(const Parameters &parameters, MPI_Comm comm, const bool resume)
     : parameters(parameters)
     , comm(comm)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0 && parameters.output.verbose)
+    , resume(resume)
     , fluid_mesh(parameters.geometry, comm)
     , flow_solver(make_flow_discretisation(fluid_mesh, this->parameters))
     , temperature_solver(make_temperature_discretisation(fluid_mesh, this->parameters))
+    , checkpoints(parameters.output.directory, comm)
     , timers(comm, timer_sink, TimerOutput::never, TimerOutput::wall_times)
   {}
 
@@ -79,26 +82,60 @@ namespace dlmfd
   }
 
   template <int dim>
-  std::vector<double> Simulation<dim>::statistics_row(const unsigned int step, const double time,
-                                                      const double steady_residual) const
+  std::vector<StateVector<dim>> Simulation<dim>::field_state()
+  {
+    auto fields = flow_solver->state();
+    for (const auto &f : temperature_solver->state())
+      fields.push_back(f);
+    return fields;
+  }
+
+  template <int dim>
+  std::vector<std::string> Simulation<dim>::statistics_columns() const
+  {
+    std::vector<std::string> columns = {"time",           "step",           "kinetic_energy",
+                                        "max_div_u",      "it_velocity",    "it_pressure",
+                                        "it_temperature", "uzawa_it_velocity", "uzawa_residual_velocity",
+                                        "uzawa_it_temperature", "uzawa_residual_temperature", "Nu_left", "Nu_right",
+                                        "Nu_bottom",      "Nu_top",         "steady_residual"};
+    if (parameters.exact.enabled)
+      {
+        columns.push_back("L2_error_velocity");
+        columns.push_back("L2_error_temperature");
+      }
+    if (coupling && coupling->has_solid_temperature())
+      {
+        columns.push_back("heat_content");
+        if (plate_system())
+          for (const char *c : {"k_e", "c", "k_d"})
+            columns.push_back(c);
+      }
+    columns.push_back("wall_time");
+    return columns;
+  }
+
+  template <int dim>
+  CsvRow Simulation<dim>::statistics_row(const unsigned int step, const double time, const double steady_residual) const
   {
     const auto nusselt = temperature_solver->wall_nusselt_numbers();
-    std::vector<double> row = {time,
-                               static_cast<double>(step),
-                               flow_solver->kinetic_energy(),
-                               flow_solver->max_divergence(),
-                               static_cast<double>(flow_solver->last_velocity_iterations()),
-                               static_cast<double>(flow_solver->last_pressure_iterations()),
-                               static_cast<double>(temperature_solver->last_iterations()),
-                               coupling ? static_cast<double>(coupling->rigidity().last().iterations) : 0.,
-                               coupling ? coupling->rigidity().last().residual : 0.,
-                               temperature_uzawa() ? static_cast<double>(temperature_uzawa()->iterations) : 0.,
-                               temperature_uzawa() ? temperature_uzawa()->residual : 0.,
-                               nusselt[0],
-                               nusselt[1],
-                               nusselt[2],
-                               nusselt[3],
-                               steady_residual};
+    const auto *uzawa_T = temperature_uzawa();
+    CsvRow row = {{"time", time},
+                  {"step", static_cast<double>(step)},
+                  {"kinetic_energy", flow_solver->kinetic_energy()},
+                  {"max_div_u", flow_solver->max_divergence()},
+                  {"it_velocity", static_cast<double>(flow_solver->last_velocity_iterations())},
+                  {"it_pressure", static_cast<double>(flow_solver->last_pressure_iterations())},
+                  {"it_temperature", static_cast<double>(temperature_solver->last_iterations())},
+                  {"uzawa_it_velocity", coupling ? static_cast<double>(coupling->rigidity().last().iterations) : 0.},
+                  {"uzawa_residual_velocity", coupling ? coupling->rigidity().last().residual : 0.},
+                  {"uzawa_it_temperature", uzawa_T ? static_cast<double>(uzawa_T->iterations) : 0.},
+                  {"uzawa_residual_temperature", uzawa_T ? uzawa_T->residual : 0.},
+                  {"Nu_left", nusselt[0]},
+                  {"Nu_right", nusselt[1]},
+                  {"Nu_bottom", nusselt[2]},
+                  {"Nu_top", nusselt[3]},
+                  {"steady_residual", steady_residual},
+                  {"wall_time", wall_time()}};
     if (parameters.exact.enabled)
       {
         const auto &ex = parameters.exact.fields;
@@ -110,18 +147,18 @@ namespace dlmfd
         Vector<float>     cellwise(fluid_mesh.triangulation().n_active_cells());
         VectorTools::integrate_difference(flow_solver->velocity_dof_handler(), flow_solver->velocity(), *u,
                                           cellwise, quadrature, VectorTools::L2_norm);
-        row.push_back(VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise,
-                                                        VectorTools::L2_norm));
+        row["L2_error_velocity"] =
+          VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise, VectorTools::L2_norm);
         VectorTools::integrate_difference(temperature_solver->dof_handler(), temperature_solver->temperature(),
                                           *T, cellwise, quadrature, VectorTools::L2_norm);
-        row.push_back(VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise,
-                                                        VectorTools::L2_norm));
+        row["L2_error_temperature"] =
+          VectorTools::compute_global_error(fluid_mesh.triangulation(), cellwise, VectorTools::L2_norm);
       }
     if (coupling && coupling->has_solid_temperature())
       {
         const auto  &solid = *coupling->solid_temperature();
         const double Tf    = temperature_solver->integral();
-        row.push_back(Tf + solid.excess_heat_content());
+        row["heat_content"] = Tf + solid.excess_heat_content();
         if (plate_system())
           {
             // Section 4.3.2: k_e/k_f from the heat flux through the top plate
@@ -140,12 +177,11 @@ namespace dlmfd
               }
             c *= parameters.particles.excess_conductivity() / (moment.size() * gradient);
             const double phi = particle_area / (parameters.geometry.length * parameters.geometry.height);
-            row.push_back(nusselt[3] / gradient);
-            row.push_back(c);
-            row.push_back(1. + c * phi);
+            row["k_e"] = nusselt[3] / gradient;
+            row["c"]   = c;
+            row["k_d"] = 1. + c * phi;
           }
       }
-    row.push_back(wall_timer.wall_time());
     return row;
   }
 
@@ -173,31 +209,71 @@ namespace dlmfd
   void Simulation<dim>::print_progress(const unsigned int step, const double time) const
   {
     const double wall = wall_timer.wall_time();
-    const double eta  = time > 0 ? wall * (parameters.time.end_time - time) / time : 0.;
+    const double done = time - resumed_from.time;
+    const double eta  = done > 0 ? wall * (parameters.time.end_time - time) / done : 0.;
     std::ostringstream s;
     s << "step " << std::setw(7) << step << "  t = " << std::setw(10) << std::setprecision(6) << time
       << "  dt = " << parameters.time.time_step << "  it (u, p, T) = "
       << flow_solver->last_velocity_iterations() << ", " << flow_solver->last_pressure_iterations()
       << ", " << temperature_solver->last_iterations() << "  wall " << std::fixed
-      << std::setprecision(1) << wall << " s  end in <= " << eta << " s";
+      << std::setprecision(1) << wall_time() << " s  end in <= " << eta << " s";
     pcout << s.str() << std::endl;
   }
 
   template <int dim>
-  RunSummary Simulation<dim>::run()
+  void Simulation<dim>::start()
   {
-    wall_timer.restart();
-    const auto &out = parameters.output;
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
+    if (Utilities::MPI::this_mpi_process(comm) == 0 && !resume)
       {
         std::error_code error;
-        std::filesystem::create_directories(out.directory, error);
+        std::filesystem::create_directories(parameters.output.directory, error);
         if (error)
-          throw RunError("output directory <" + out.directory + ">: " + error.message());
+          throw RunError("output directory <" + parameters.output.directory + ">: " + error.message());
       }
     MPI_Barrier(comm);
 
+    if (!resume)
+      {
+        setup();
+        return;
+      }
+    // the same mesh and operators, then the state of the checkpoint
+    resumed_from = checkpoints.find(parameters.entries);
+    Checkpoint<dim>::load_mesh(resumed_from, fluid_mesh);
     setup();
+    Checkpoint<dim>::load_fields(resumed_from, field_state());
+    flow_solver->state_loaded();
+    temperature_solver->state_loaded();
+    StateReader state = Checkpoint<dim>::open_state(resumed_from);
+    const auto  sections = state.strings("timer_sections");
+    const auto  calls    = state.doubles("timer_calls", sections.size());
+    const auto  seconds  = state.doubles("timer_seconds", sections.size());
+    for (unsigned int i = 0; i < sections.size(); ++i)
+      timers_before[sections[i]] = {calls[i], seconds[i]};
+    const auto series_times = state.doubles("fluid_series_times");
+    const auto series_files = state.strings("fluid_series_files");
+    if (series_times.size() != series_files.size())
+      throw RunError(state.file_name() + ": the fluid output series has " + std::to_string(series_times.size()) +
+                     " times but " + std::to_string(series_files.size()) + " files");
+    if (coupling)
+      coupling->load(state);
+    state.finish();
+    if (parameters.output.write_vtu)
+      {
+        field_output = std::make_unique<FieldOutput<dim>>(parameters.output.directory, "fluid", comm);
+        std::vector<std::pair<double, std::string>> series;
+        for (unsigned int i = 0; i < series_times.size(); ++i)
+          series.emplace_back(series_times[i], series_files[i]);
+        field_output->continue_series(series);
+      }
+    wall_time_before = resumed_from.wall_time;
+    pcout << "dlmfd: resuming from " << resumed_from.directory << " (step " << resumed_from.step
+          << ", t = " << resumed_from.time << ", written on " << resumed_from.ranks << " rank(s))" << std::endl;
+  }
+
+  template <int dim>
+  void Simulation<dim>::print_banner() const
+  {
     pcout << "dlmfd: " << fluid_mesh.triangulation().n_global_active_cells() << " cells (h = "
           << fluid_mesh.cell_size() << "), " << flow_solver->velocity_dof_handler().n_dofs()
           << " velocity + " << flow_solver->pressure_dof_handler().n_dofs() << " pressure + "
@@ -224,26 +300,34 @@ namespace dlmfd
           }
         pcout << std::endl;
       }
+  }
 
-    std::vector<std::string> columns = {"time",           "step",           "kinetic_energy",
-                                        "max_div_u",      "it_velocity",    "it_pressure",
-                                        "it_temperature", "uzawa_it_velocity", "uzawa_residual_velocity",
-                                        "uzawa_it_temperature", "uzawa_residual_temperature", "Nu_left", "Nu_right",
-                                        "Nu_bottom",      "Nu_top",         "steady_residual"};
-    if (parameters.exact.enabled)
+  namespace
+  {
+    const std::vector<std::string> particle_columns = {
+      "time",  "step", "particle",    "x",    "y",       "orientation", "radius",   "ux",       "uy",
+      "omega", "Fx",   "Fy",          "torque", "temperature", "heat",  "Nu_mean",  "uzawa_it", "shifted",
+      "Fx_contact", "Fy_contact", "torque_contact"};
+  } // namespace
+
+  template <int dim>
+  void Simulation<dim>::open_output()
+  {
+    const auto       &out   = parameters.output;
+    const std::string stats = out.directory + "/statistics.csv";
+    const std::string parts = out.directory + "/particles.csv";
+    if (resume)
       {
-        columns.push_back("L2_error_velocity");
-        columns.push_back("L2_error_temperature");
+        statistics = std::make_unique<CsvTable>(stats, statistics_columns(), comm, resumed_from.step);
+        if (coupling)
+          particle_table = std::make_unique<CsvTable>(parts, particle_columns, comm, resumed_from.step);
+        if (out.write_vtu && !field_output)
+          field_output = std::make_unique<FieldOutput<dim>>(out.directory, "fluid", comm);
+        return;
       }
-    if (coupling && coupling->has_solid_temperature())
-      {
-        columns.push_back("heat_content");
-        if (plate_system())
-          for (const char *c : {"k_e", "c", "k_d"})
-            columns.push_back(c);
-      }
-    columns.push_back("wall_time");
-    statistics = std::make_unique<CsvTable>(out.directory + "/statistics.csv", columns, comm);
+    statistics = std::make_unique<CsvTable>(stats, statistics_columns(), comm);
+    if (coupling)
+      particle_table = std::make_unique<CsvTable>(parts, particle_columns, comm);
     if (out.write_vtu)
       {
         field_output = std::make_unique<FieldOutput<dim>>(out.directory, "fluid", comm);
@@ -251,132 +335,241 @@ namespace dlmfd
         if (coupling)
           coupling->write_meshes(out.directory, 0, 0.);
       }
+  }
+
+  template <int dim>
+  void Simulation<dim>::temperature_step(const double time)
+  {
+    const double dt = parameters.time.time_step;
+    if (coupling && coupling->has_solid_temperature())
+      {
+        TimerOutput::Scope t(timers, parameters.particles.solid_scheme ==
+                                         ParticleParameters::SolidTemperatureScheme::coupled ?
+                                       "fluid and solid temperature, coupled (63)-(65)" :
+                                       "fluid and solid temperature, simple (66)-(67)");
+        temperature_solver->assemble_step(flow_solver->velocity_levels(), time);
+        coupling->solid_temperature_step(time);
+        return;
+      }
+    {
+      TimerOutput::Scope t(timers, "temperature step (60)");
+      if (coupling)
+        {
+          force_T = 0.;
+          coupling->add_temperature_force(force_T); // lambda_T^n of (60)
+        }
+      temperature_solver->solve_step(flow_solver->velocity_levels(), time, coupling ? &force_T : nullptr);
+    }
     if (coupling)
-      particle_table = std::make_unique<CsvTable>(out.directory + "/particles.csv",
-                                                  std::vector<std::string>{"time", "step", "particle", "x", "y",
-                                                                           "orientation", "radius", "ux", "uy",
-                                                                           "omega", "Fx", "Fy", "torque", "temperature", "heat",
-                                                                           "Nu_mean", "uzawa_it", "shifted", "Fx_contact",
-                                                                           "Fy_contact", "torque_contact"},
-                                                  comm);
+      {
+        TimerOutput::Scope t(timers, "temperature multiplier (61)-(62)");
+        coupling->enforce_surface_temperature(dt, time);
+      }
+  }
+
+  template <int dim>
+  void Simulation<dim>::fluid_step(const double time)
+  {
+    {
+      TimerOutput::Scope t(timers, "fluid step (54)-(57)");
+      if (coupling)
+        {
+          force_u = 0.;
+          coupling->add_velocity_force(force_u); // lambda^n of (49)
+        }
+      flow_solver->solve_step(temperature_solver->levels(), time, coupling ? &force_u : nullptr);
+    }
+    if (coupling)
+      {
+        TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
+        coupling->enforce_rigidity(parameters.time.time_step, time, temperature_solver->levels());
+      }
+  }
+
+  template <int dim>
+  double Simulation<dim>::steady_residual(const unsigned int step, const double time)
+  {
+    auto &s = change_scratch;
+    const double change_u = relative_change(flow_solver->new_velocity(), flow_solver->velocity(), s[0], s[1]);
+    const double change_T =
+      relative_change(temperature_solver->new_temperature(), temperature_solver->temperature(), s[2], s[3]);
+    const double change_multiplier =
+      coupling && coupling->has_solid_temperature() ? coupling->solid_temperature()->multiplier_change() : 0.;
+    const double residual = std::max({change_u, change_T, change_multiplier}) / parameters.time.time_step;
+    if (!std::isfinite(residual))
+      throw RunError("the solution is not finite (NaN or Inf) at step " + std::to_string(step) +
+                     ", t = " + std::to_string(time) + "; the run is unstable (reduce the time step?)");
+    return residual;
+  }
+
+  template <int dim>
+  void Simulation<dim>::advance(const double time)
+  {
+    flow_solver->advance();
+    temperature_solver->advance();
+    if (coupling && coupling->has_solid_temperature())
+      coupling->advance_solid_temperature();
+    if (coupling)
+      {
+        TimerOutput::Scope t(timers, "particle motion and point location");
+        coupling->move_particles(parameters.time.time_step, time);
+        shift_channel_if_needed();
+      }
+  }
+
+  template <int dim>
+  void Simulation<dim>::write_output(const unsigned int step, const double time, const double steady_residual,
+                                     RunSummary &summary)
+  {
+    TimerOutput::Scope t(timers, "output and diagnostics");
+    const auto row = statistics_row(step, time, steady_residual);
+    statistics->add_row(row);
+    summary.last = row;
+    if (field_output)
+      field_output->write(step, time, *flow_solver, *temperature_solver);
+    if (coupling)
+      {
+        write_particle_rows(step, time);
+        if (parameters.output.write_vtu)
+          coupling->write_meshes(parameters.output.directory, step, time);
+      }
+    print_progress(step, time);
+  }
+
+  template <int dim>
+  void Simulation<dim>::write_checkpoint(const unsigned int step, const double time)
+  {
+    TimerOutput::Scope t(timers, "checkpoint");
+    CheckpointHeader   header;
+    header.step      = step;
+    header.time      = time;
+    header.wall_time = wall_time();
+    // the timers so far, resumed segments included
+    const auto totals = timers.get_summary_data(TimerOutput::total_wall_time);
+    const auto counts = timers.get_summary_data(TimerOutput::n_calls);
+    auto       sums   = timers_before;
+    for (const auto &[name, seconds] : totals)
+      {
+        sums[name].first += counts.at(name);
+        sums[name].second += seconds;
+      }
+    checkpoints.write(header, parameters.entries, fluid_mesh, field_state(), [&](StateWriter &out) {
+      std::vector<std::string> sections;
+      std::vector<double>      calls, seconds, times;
+      for (const auto &[name, value] : sums)
+        {
+          sections.push_back(name);
+          calls.push_back(value.first);
+          seconds.push_back(value.second);
+        }
+      out.write("timer_sections", sections);
+      out.write("timer_calls", calls);
+      out.write("timer_seconds", seconds);
+      std::vector<std::string> files;
+      if (field_output)
+        for (const auto &[t, f] : field_output->written())
+          {
+            times.push_back(t);
+            files.push_back(f);
+          }
+      out.write("fluid_series_times", times);
+      out.write("fluid_series_files", files);
+      if (coupling)
+        coupling->save(out);
+    });
+    last_checkpoint_wall = wall_timer.wall_time();
+  }
+
+  template <int dim>
+  RunSummary Simulation<dim>::run()
+  {
+    wall_timer.restart();
+    start();
+    print_banner();
+    open_output();
 
     const double dt      = parameters.time.time_step;
     const auto   n_steps = static_cast<unsigned int>(std::ceil(parameters.time.end_time / dt - 1e-9));
+    const auto  &time_parameters = parameters.time;
     RunSummary   summary;
-    std::array<TrilinosWrappers::MPI::Vector, 4> scratch;
-    for (unsigned int step = 1; step <= n_steps; ++step)
+    summary.steps = resumed_from.step;
+    summary.time  = resumed_from.time;
+    if (resume && resumed_from.step >= n_steps)
+      pcout << "dlmfd: the checkpoint at step " << resumed_from.step << " is at or beyond the end time "
+            << time_parameters.end_time << "; nothing to do" << std::endl;
+
+    StopSignals signals;
+    for (unsigned int step = resumed_from.step + 1; step <= n_steps; ++step)
       {
         const double time = step * dt;
-        if (coupling && coupling->has_solid_temperature())
-          {
-            TimerOutput::Scope t(timers, parameters.particles.solid_scheme ==
-                                             ParticleParameters::SolidTemperatureScheme::coupled ?
-                                           "fluid and solid temperature, coupled (63)-(65)" :
-                                           "fluid and solid temperature, simple (66)-(67)");
-            temperature_solver->assemble_step(flow_solver->velocity_levels(), time);
-            coupling->solid_temperature_step(time);
-          }
-        else
-          {
-            {
-              TimerOutput::Scope t(timers, "temperature step (60)");
-              if (coupling)
-                {
-                  force_T = 0.;
-                  coupling->add_temperature_force(force_T); // lambda_T^n of (60)
-                }
-              temperature_solver->solve_step(flow_solver->velocity_levels(), time, coupling ? &force_T : nullptr);
-            }
-            if (coupling)
-              {
-                TimerOutput::Scope t(timers, "temperature multiplier (61)-(62)");
-                coupling->enforce_surface_temperature(dt, time);
-              }
-          }
-        {
-          TimerOutput::Scope t(timers, "fluid step (54)-(57)");
-          if (coupling)
-            {
-              force_u = 0.;
-              coupling->add_velocity_force(force_u); // lambda^n of (49)
-            }
-          flow_solver->solve_step(temperature_solver->levels(), time, coupling ? &force_u : nullptr);
-        }
-        if (coupling)
-          {
-            TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
-            coupling->enforce_rigidity(dt, time, temperature_solver->levels());
-          }
+        temperature_step(time);
+        fluid_step(time);
+        const double residual = steady_residual(step, time);
+        advance(time);
 
-        const double change_u = relative_change(flow_solver->new_velocity(), flow_solver->velocity(), scratch[0], scratch[1]);
-        const double change_T =
-          relative_change(temperature_solver->new_temperature(), temperature_solver->temperature(), scratch[2], scratch[3]);
-        const double change_multiplier =
-          coupling && coupling->has_solid_temperature() ? coupling->solid_temperature()->multiplier_change() : 0.;
-        const double steady_residual = std::max({change_u, change_T, change_multiplier}) / dt;
-        if (!std::isfinite(steady_residual))
-          throw RunError("the solution is not finite (NaN or Inf) at step " + std::to_string(step) +
-                         ", t = " + std::to_string(time) + "; the run is unstable (reduce the time step?)");
-
-        flow_solver->advance();
-        temperature_solver->advance();
-        if (coupling && coupling->has_solid_temperature())
-          coupling->advance_solid_temperature();
-        if (coupling)
-          {
-            TimerOutput::Scope t(timers, "particle motion and point location");
-            coupling->move_particles(dt, time);
-            shift_channel_if_needed();
-          }
-
-        const bool steady =
-          parameters.time.steady_state_tolerance > 0 && steady_residual < parameters.time.steady_state_tolerance;
-        const bool last = steady || step == n_steps;
-        if (step % parameters.time.output_interval == 0 || last)
-          {
-            TimerOutput::Scope t(timers, "output and diagnostics");
-            const auto row = statistics_row(step, time, steady_residual);
-            statistics->add_row(row);
-            for (unsigned int c = 0; c < columns.size(); ++c)
-              summary.last[columns[c]] = row[c];
-            if (field_output)
-              field_output->write(step, time, *flow_solver, *temperature_solver);
-            if (coupling)
-              {
-                write_particle_rows(step, time);
-                if (out.write_vtu)
-                  coupling->write_meshes(out.directory, step, time);
-              }
-            print_progress(step, time);
-          }
+        const bool steady = time_parameters.steady_state_tolerance > 0 && residual < time_parameters.steady_state_tolerance;
+        const bool last   = steady || step == n_steps;
+        if (step % time_parameters.output_interval == 0 || last)
+          write_output(step, time, residual, summary);
         summary.steps  = step;
         summary.time   = time;
         summary.steady = steady;
+
+        // all ranks agree on a signal and on rank 0's wall clock
+        bool       wall_due = time_parameters.checkpoint_wall_interval > 0 &&
+                        wall_timer.wall_time() - last_checkpoint_wall >= 60. * time_parameters.checkpoint_wall_interval;
+        const int  signal   = signals.received(comm, wall_due);
+        const bool interval = time_parameters.checkpoint_interval > 0 && step % time_parameters.checkpoint_interval == 0;
+        if (last || signal || interval || wall_due)
+          write_checkpoint(step, time);
+        if (signal)
+          {
+            summary.stopped_by = StopSignals::name(signal);
+            pcout << "dlmfd: stopped by " << summary.stopped_by << " at step " << step << ", t = " << time
+                  << "; checkpoint written to " << parameters.output.directory << "/checkpoint-" << step
+                  << " (continue with dlmfd --resume)" << std::endl;
+            break;
+          }
         if (steady)
           {
-            pcout << "dlmfd: steady state at t = " << time << " (residual " << steady_residual
-                  << " < " << parameters.time.steady_state_tolerance << ")" << std::endl;
+            pcout << "dlmfd: steady state at t = " << time << " (residual " << residual
+                  << " < " << time_parameters.steady_state_tolerance << ")" << std::endl;
             break;
           }
       }
-    write_wall_nusselt();
-    {
-      // wall time per sub-step, for the benchmarks
-      const auto totals = timers.get_summary_data(TimerOutput::total_wall_time);
-      const auto counts = timers.get_summary_data(TimerOutput::n_calls);
-      if (Utilities::MPI::this_mpi_process(comm) == 0)
-        {
-          std::ofstream f(out.directory + "/timing.csv");
-          f << "section,calls,total_seconds,seconds_per_call\n";
-          for (const auto &[name, seconds] : totals)
-            f << '"' << name << "\"," << counts.at(name) << ',' << seconds << ','
-              << seconds / std::max(1., counts.at(name)) << '\n';
-        }
-    }
-    if (parameters.time.steady_state_tolerance > 0 && !summary.steady)
+    finish();
+    if (time_parameters.steady_state_tolerance > 0 && !summary.steady && summary.stopped_by.empty())
       pcout << "dlmfd: warning: end time reached before the steady state (tolerance "
-            << parameters.time.steady_state_tolerance << ")" << std::endl;
+            << time_parameters.steady_state_tolerance << ")" << std::endl;
     return summary;
+  }
+
+  template <int dim>
+  void Simulation<dim>::finish()
+  {
+    write_wall_nusselt();
+    write_timing();
+  }
+
+  template <int dim>
+  void Simulation<dim>::write_timing() const
+  {
+    // wall time per sub-step, for the benchmarks (resumed segments included)
+    const auto totals = timers.get_summary_data(TimerOutput::total_wall_time);
+    const auto counts = timers.get_summary_data(TimerOutput::n_calls);
+    auto       sums   = timers_before;
+    for (const auto &[name, seconds] : totals)
+      {
+        sums[name].first += counts.at(name);
+        sums[name].second += seconds;
+      }
+    if (Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    std::ofstream f(parameters.output.directory + "/timing.csv");
+    f << "section,calls,total_seconds,seconds_per_call\n";
+    for (const auto &[name, value] : sums)
+      f << '"' << name << "\"," << value.first << ',' << value.second << ','
+        << value.second / std::max(1., value.first) << '\n';
   }
 
   template <int dim>
@@ -386,13 +579,27 @@ namespace dlmfd
     for (unsigned int p = 0; p < d.size(); ++p)
       {
         const auto &P = coupling->particles()[p];
-        particle_table->add_row({time, static_cast<double>(step), static_cast<double>(p), P.center[0], P.center[1],
-                                 P.orientation, P.radius, P.velocity[0], P.velocity[1], P.angular_velocity,
-                                 d[p].force[0], d[p].force[1], d[p].torque, d[p].temperature, d[p].heat,
-                                 d[p].heat / (2 * M_PI * P.radius),
-                                 static_cast<double>(coupling->rigidity().last().iterations),
-                                 coupling->shifted_distance(), d[p].contact_force[0], d[p].contact_force[1],
-                                 d[p].contact_torque});
+        particle_table->add_row({{"time", time},
+                                 {"step", static_cast<double>(step)},
+                                 {"particle", static_cast<double>(p)},
+                                 {"x", P.center[0]},
+                                 {"y", P.center[1]},
+                                 {"orientation", P.orientation},
+                                 {"radius", P.radius},
+                                 {"ux", P.velocity[0]},
+                                 {"uy", P.velocity[1]},
+                                 {"omega", P.angular_velocity},
+                                 {"Fx", d[p].force[0]},
+                                 {"Fy", d[p].force[1]},
+                                 {"torque", d[p].torque},
+                                 {"temperature", d[p].temperature},
+                                 {"heat", d[p].heat},
+                                 {"Nu_mean", d[p].heat / (2 * M_PI * P.radius)},
+                                 {"uzawa_it", static_cast<double>(coupling->rigidity().last().iterations)},
+                                 {"shifted", coupling->shifted_distance()},
+                                 {"Fx_contact", d[p].contact_force[0]},
+                                 {"Fy_contact", d[p].contact_force[1]},
+                                 {"torque_contact", d[p].contact_torque}});
       }
   }
 
@@ -425,7 +632,7 @@ namespace dlmfd
       return;
     CsvTable table(parameters.output.directory + "/wall_nusselt.csv", {"y", "Nu_left", "Nu_right"}, comm);
     for (unsigned int i = 0; i < left.size(); ++i)
-      table.add_row({left[i].first, left[i].second, right[i].second});
+      table.add_row({{"y", left[i].first}, {"Nu_left", left[i].second}, {"Nu_right", right[i].second}});
   }
 
   template class Simulation<2>;

@@ -19,12 +19,24 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <array>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace dlmfd
 {
   using namespace dealii;
+
+  /// A vector of the state that the next time step reads (a field time
+  /// level, a warm start that changes the iterations): what a checkpoint
+  /// holds of a discretisation. The vector may be ghosted or not.
+  template <int dim>
+  struct StateVector
+  {
+    std::string                    name;
+    const DoFHandler<dim>         *dof_handler;
+    TrilinosWrappers::MPI::Vector *vector;
+  };
 
   /// The fluid sub-problem (49)-(50): velocity and pressure.
   template <int dim>
@@ -65,6 +77,11 @@ namespace dlmfd
     virtual unsigned int last_pressure_iterations() const = 0;
     /// Number of pressure null vectors filtered (constant, checkerboard).
     virtual unsigned int n_pressure_null_vectors() const = 0;
+
+    /// The vectors a checkpoint holds; after they have been overwritten by
+    /// a resumed run, state_loaded() makes the rest consistent with them.
+    virtual std::vector<StateVector<dim>> state() = 0;
+    virtual void                          state_loaded() = 0;
   };
 
   /// The fluid temperature step (60), and its pieces for the
@@ -114,5 +131,9 @@ namespace dlmfd
     virtual std::array<double, 4> wall_nusselt_numbers() const = 0;
     /// The local Nusselt number along @p side, (coordinate, Nu), on rank 0.
     virtual std::vector<std::pair<double, double>> local_wall_nusselt(unsigned int side) const = 0;
+
+    /// As for the flow: the checkpoint's vectors, and the rest made consistent.
+    virtual std::vector<StateVector<dim>> state() = 0;
+    virtual void                          state_loaded() = 0;
   };
 } // namespace dlmfd

@@ -131,6 +131,8 @@ namespace dlmfd
     double       end_time               = 1.;
     double       steady_state_tolerance = 0.; // 0: run to the end time
     unsigned int output_interval        = 10;
+    unsigned int checkpoint_interval    = 0;  // steps; 0: at the end and on a signal only
+    double       checkpoint_wall_interval = 0.; // minutes; 0: off
 
     static void declare_parameters(ParameterHandler &prm);
     void        parse_parameters(ParameterHandler &prm);
@@ -327,6 +329,11 @@ namespace dlmfd
     OutputParameters           output;
     ParticleParameters         particles;
 
+    /// Every entry as "subsection/entry = value" (read_parameters() fills
+    /// it), and the particles it describes as one entry: what a checkpoint
+    /// records to refuse a resumed run that would change the state.
+    std::vector<std::string> entries;
+
     static void declare_parameters(ParameterHandler &prm);
     /// @p file: the parameter file, against which particle files are found.
     void parse_parameters(ParameterHandler &prm, const std::string &file = "");
@@ -342,4 +349,7 @@ namespace dlmfd
   Parameters read_parameters(ParameterHandler               &prm,
                              const std::string              &file,
                              const std::vector<std::string> &overrides);
+
+  /// Every entry of @p prm as "subsection/entry = value", in the order printed.
+  std::vector<std::string> flatten(const ParameterHandler &prm);
 } // namespace dlmfd

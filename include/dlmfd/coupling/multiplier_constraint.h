@@ -44,6 +44,7 @@
 // for the field correction and the diagnostics.
 #pragma once
 
+#include <dlmfd/core/state_archive.h>
 #include <dlmfd/coupling/coupling_operator.h>
 #include <dlmfd/coupling/particle_blocks.h>
 #include <dlmfd/coupling/schur_matrix.h>
@@ -125,6 +126,10 @@ namespace dlmfd
     const SchurMatrix       &schur() const { return schur_matrix; }
     const MultiplierSupport &support() const { return multiplier_support; }
     const UzawaResult       &last() const { return last_result; }
+
+    /// The checkpoint: lambda^n (the rest follows from the particles' positions).
+    void save(StateWriter &out) const { out.write(record_name(name + " multiplier"), lambda); }
+    void load(StateReader &in) { in.read(record_name(name + " multiplier"), lambda); }
 
   private:
     /// dt M_L^-1 C v into ghosted_scratch (constraints distributed).

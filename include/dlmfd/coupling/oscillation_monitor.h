@@ -14,6 +14,8 @@
 // satisfy both (checked on the stable catalyst runs, doc/verification.md, section 9).
 #pragma once
 
+#include <dlmfd/core/state_archive.h>
+
 #include <deal.II/lac/vector.h>
 
 #include <algorithm>
@@ -63,6 +65,24 @@ namespace dlmfd
     double growth_factor() const { return run.size() < windows ? 1. : run.back() / run.front(); }
     /// Steps covered by the detection.
     unsigned int detected_steps() const { return windows * window; }
+
+    /// The checkpoint: the open window and the run of oscillating windows.
+    void save(StateWriter &out, const std::string &name) const
+    {
+      out.write(name + "_previous_change", previous);
+      out.write(name + "_window", std::vector<double>{static_cast<double>(steps), sum_change, sum_second, max_scale});
+      out.write(name + "_run", run);
+    }
+    void load(StateReader &in, const std::string &name)
+    {
+      in.read(name + "_previous_change", previous);
+      const auto w = in.doubles(name + "_window", 4);
+      steps        = static_cast<unsigned int>(w[0]);
+      sum_change   = w[1];
+      sum_second   = w[2];
+      max_scale    = w[3];
+      run          = in.doubles(name + "_run");
+    }
 
   private:
     void close_window()

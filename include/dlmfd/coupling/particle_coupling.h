@@ -79,6 +79,13 @@ namespace dlmfd
     /// VTU of the disk meshes (lambda) and surface meshes (lambda_T), rank 0.
     void write_meshes(const std::string &directory, unsigned int step, double time);
 
+    /// The checkpoint: the particles' motion, the multipliers, the solid
+    /// temperatures, the channel shift and the Lagrangian meshes' output
+    /// series. load() re-places the multiplier points where the loaded
+    /// particles are.
+    void save(StateWriter &out) const;
+    void load(StateReader &in);
+
   private:
     /// Moves the multiplier points with the particles and re-locates them.
     void update_positions();

@@ -105,6 +105,11 @@ namespace dlmfd
     const Vector<double>       &multiplier() const { return lambda; }
     const CouplingOperator     &coupling() const { return *C; }
 
+    /// The checkpoint: T_s^n, T_s^{n-1}, lambda_T^n and the simple scheme's
+    /// oscillation monitor (the operators follow from the parameters).
+    void save(StateWriter &out) const;
+    void load(StateReader &in);
+
   private:
     void assemble_solid_operators();
     /// b_s of (64) at t^n (the source at the mid-step time).

@@ -60,6 +60,19 @@ namespace dlmfd::fd
     unsigned int last_pressure_iterations() const override { return 0; } // sparse LU
     unsigned int n_pressure_null_vectors() const override { return null_space.size(); }
 
+    /// u^n, u^{n-1} and p^n: the arrays of a step are gathered from them.
+    std::vector<StateVector<2>> state() override
+    {
+      return {{"velocity", &dof_u, &u_current},
+              {"velocity_previous", &dof_u, &u_previous},
+              {"pressure", &dof_p, &p_current}};
+    }
+    void state_loaded() override
+    {
+      u_new = u_current;
+      p_new = p_current;
+    }
+
     const StructuredGrid &grid() const { return *velocity_grid; }
     const FieldLayout    &layout() const { return velocity_layout; }
     /// div grad of (55) as assembled (before the pinning of the null space).

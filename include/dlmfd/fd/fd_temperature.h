@@ -61,6 +61,13 @@ namespace dlmfd::fd
     std::array<double, 4>                wall_nusselt_numbers() const override;
     std::vector<std::pair<double, double>> local_wall_nusselt(unsigned int side) const override;
 
+    /// T^n and T^{n-1}: the arrays of a step are gathered from them.
+    std::vector<StateVector<2>> state() override
+    {
+      return {{"temperature", &dof_T, &T_current}, {"temperature_previous", &dof_T, &T_previous}};
+    }
+    void state_loaded() override { T_new = T_current; }
+
     const StructuredGrid &grid() const { return *temperature_grid; }
     const FieldLayout    &layout() const { return temperature_layout; }
 

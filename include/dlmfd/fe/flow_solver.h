@@ -94,6 +94,20 @@ namespace dlmfd
     const std::vector<TrilinosWrappers::MPI::Vector> &pressure_null_space() const { return null_space; }
     unsigned int n_pressure_null_vectors() const override { return null_space.size(); }
 
+    /// u^n, u^{n-1}, p^n and the last pressure increment (the warm start of (55)).
+    std::vector<StateVector<dim>> state() override
+    {
+      return {{"velocity", &dof_u, &u_current},
+              {"velocity_previous", &dof_u, &u_previous},
+              {"pressure", &dof_p, &p_current},
+              {"pressure_increment", &dof_p, &phi}};
+    }
+    void state_loaded() override
+    {
+      u_new = u_current;
+      p_new = p_current;
+    }
+
   private:
     void make_constraints();
     void assemble_operators();

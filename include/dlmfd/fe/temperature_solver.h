@@ -101,6 +101,13 @@ namespace dlmfd
     const TrilinosWrappers::SparseMatrix &stiffness_matrix() const { return stiffness; }
     const AffineConstraints<double>      &constraints() const { return constraints_T; }
 
+    /// T^n and T^{n-1}.
+    std::vector<StateVector<dim>> state() override
+    {
+      return {{"temperature", &dof_T, &T_current}, {"temperature_previous", &dof_T, &T_previous}};
+    }
+    void state_loaded() override { T_new = T_current; }
+
   private:
     /// R = (M/dt + theta A/Pe) T^{n+1} - rhs^n at the DoFs of boundary cells.
     TrilinosWrappers::MPI::Vector wall_residual() const;

@@ -20,6 +20,10 @@ namespace dlmfd
     FluidMesh(const GeometryParameters &geometry, MPI_Comm comm);
 
     const parallel::distributed::Triangulation<dim> &triangulation() const { return tria; }
+    /// Replaces the partition by the one saved in @p file (a checkpoint,
+    /// Triangulation::save, with the fields attached), on any number of
+    /// ranks. Before any DoFHandler is distributed.
+    void load(const std::string &file) { tria.load(file); }
     MPI_Comm                                         communicator() const { return comm; }
 
     /// Cell size h (cells are squares).

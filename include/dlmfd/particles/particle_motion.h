@@ -7,6 +7,7 @@
 #pragma once
 
 #include <dlmfd/core/parameters.h>
+#include <dlmfd/core/state_archive.h>
 #include <dlmfd/particles/particle.h>
 
 #include <deal.II/lac/vector.h>
@@ -53,6 +54,11 @@ namespace dlmfd
     const std::vector<Tensor<1, 2>> &old_velocities() const { return old_velocity; }
     const Tensor<1, 2>              &acceleration(unsigned int p) const { return linear_acceleration[p]; }
     double angular_acceleration(unsigned int p) const { return rotational_acceleration[p]; }
+
+    /// The checkpoint: positions, orientations, velocities of this and the
+    /// last step, accelerations (everything the next step reads).
+    void save(StateWriter &out) const;
+    void load(StateReader &in);
 
   private:
     const Parameters         &parameters;

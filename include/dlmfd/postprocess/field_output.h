@@ -20,6 +20,11 @@ namespace dlmfd
     void write(unsigned int step, double time, const FlowDiscretisation<dim> &flow,
                const TemperatureDiscretisation<dim> &temperature);
 
+    /// The files written so far, (time, record): the PVD series, which a
+    /// resumed run continues.
+    const std::vector<std::pair<double, std::string>> &written() const { return series; }
+    void continue_series(const std::vector<std::pair<double, std::string>> &written) { series = written; }
+
   private:
     std::string                               directory, basename;
     MPI_Comm                                  comm;

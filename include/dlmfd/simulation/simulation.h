@@ -1,11 +1,17 @@
 // The time loop of Section 3: per step the temperature sub-problem (60),
 // then the fluid sub-problem (49)-(50) by projection, then output. It owns
 // the solvers and wires them; nothing below it knows the time loop.
+//
+// A run starts from the initial conditions or resumes from the newest
+// checkpoint of its output directory (simulation/checkpoint.h); either way
+// the loop is the same, and a resumed run continues the tables and the PVD
+// series where the checkpoint was written.
 #pragma once
 
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/coupling/particle_coupling.h>
 #include <dlmfd/core/discretisation.h>
+#include <dlmfd/simulation/checkpoint.h>
 #include <dlmfd/simulation/discretisation_factory.h>
 #include <dlmfd/mesh/fluid_mesh.h>
 #include <dlmfd/postprocess/csv_table.h>
@@ -27,6 +33,7 @@ namespace dlmfd
     unsigned int                  steps  = 0;
     double                        time   = 0.;
     bool                          steady = false;
+    std::string                   stopped_by; // the signal that stopped the run, "" if none
     std::map<std::string, double> last;
   };
 
@@ -34,10 +41,13 @@ namespace dlmfd
   class Simulation
   {
   public:
-    Simulation(const Parameters &parameters, MPI_Comm comm);
+    /// With @p resume, run() continues from the newest checkpoint of the
+    /// output directory instead of the initial conditions.
+    Simulation(const Parameters &parameters, MPI_Comm comm, bool resume = false);
 
-    /// Runs to the end time or the steady state; throws RunError on
-    /// failure (after the output written so far has been closed validly).
+    /// Runs to the end time or the steady state, or until a stop signal
+    /// (then with a checkpoint); throws RunError on failure (after the
+    /// output written so far has been closed validly).
     RunSummary run();
 
     const FlowDiscretisation<dim>        &flow() const { return *flow_solver; }
@@ -50,11 +60,35 @@ namespace dlmfd
     void setup();
 
   private:
-    std::vector<double> statistics_row(unsigned int step, double time, double steady_residual) const;
-    void                write_particle_rows(unsigned int step, double time);
-    void                write_wall_nusselt() const;
-    void                shift_channel_if_needed();
-    void                print_progress(unsigned int step, double time) const;
+    // the steps of run(), in order
+    /// The output directory, the state (initial or from the checkpoint), the tables.
+    void start();
+    void print_banner() const;
+    void open_output();
+    /// (60), or (63)-(67) with a solid temperature, and the surface multiplier (61)-(62).
+    void temperature_step(double time);
+    /// (54)-(57) and the rigidity multiplier (51)-(53).
+    void fluid_step(double time);
+    /// max relative change per unit time of u, T (and lambda_T); throws on NaN.
+    double steady_residual(unsigned int step, double time);
+    /// The new levels become current; the particles move (and the channel shifts).
+    void advance(double time);
+    void write_output(unsigned int step, double time, double steady_residual, RunSummary &summary);
+    void write_checkpoint(unsigned int step, double time);
+    /// The wall Nusselt profile and the timing table.
+    void finish();
+
+    std::vector<std::string> statistics_columns() const;
+    CsvRow                   statistics_row(unsigned int step, double time, double steady_residual) const;
+    void                     write_particle_rows(unsigned int step, double time);
+    void                     write_wall_nusselt() const;
+    void                     write_timing() const;
+    void                     shift_channel_if_needed();
+    void                     print_progress(unsigned int step, double time) const;
+    /// The field vectors a checkpoint holds: the flow's, then the temperature's.
+    std::vector<StateVector<dim>> field_state();
+    /// Wall time of the whole run, resumed segments included.
+    double wall_time() const { return wall_time_before + wall_timer.wall_time(); }
     /// The Uzawa result of the temperature multiplier (surface or solid), if any.
     const UzawaResult *temperature_uzawa() const;
     /// Dirichlet bottom and top plates at different temperatures (Fig. 12).
@@ -63,6 +97,7 @@ namespace dlmfd
     Parameters        parameters;
     MPI_Comm          comm;
     ConditionalOStream pcout;
+    bool              resume;
 
     FluidMesh<dim>         fluid_mesh;
     // the discretisation chosen in the prm (fe/ or fd/)
@@ -71,13 +106,20 @@ namespace dlmfd
 
     std::unique_ptr<ParticleCoupling> coupling; // null without particles
     TrilinosWrappers::MPI::Vector     force_u, force_T;
+    std::array<TrilinosWrappers::MPI::Vector, 4> change_scratch;
 
+    Checkpoint<dim>                   checkpoints;
+    CheckpointHeader                  resumed_from; // step 0: a fresh start
     std::unique_ptr<CsvTable>         statistics;
     std::unique_ptr<CsvTable>         particle_table;
     std::unique_ptr<FieldOutput<dim>> field_output;
     Timer                             wall_timer;
+    double                            wall_time_before = 0.; // of the segments before a resume
+    double                            last_checkpoint_wall = 0.;
     std::ostringstream                timer_sink;
     TimerOutput                       timers; // per sub-step wall times, written to timing.csv
+    // the timers of the segments before a resume: section -> (calls, seconds)
+    std::map<std::string, std::pair<double, double>> timers_before;
     bool                              is_set_up = false;
   };
 } // namespace dlmfd
