@@ -94,3 +94,55 @@ add_test(NAME cli.fd_needs_one_rank
 set_tests_properties(cli.fd_needs_one_rank PROPERTIES PROCESSORS 2)
 dlmfd_cli_error_test(fd_temperature_theta "heated_cavity_ra1e3.prm|finite element/temperature theta|ADI Crank-Nicolson|0.5"
   --set "discretisation=finite difference" --set "finite element/temperature theta=1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
+
+# checkpoint and resume (restart.sh, compare_runs.py): 2n steps against n steps + --resume + n steps,
+# every column but the wall time bit-identical, and the final checkpoints' state and field data byte for byte
+set(_restart ${_dir}/restart.sh $<TARGET_FILE:dlmfd> ${DEAL_II_MPIEXEC})
+set(_cavity_prm ${_dir}/../../prm/heated_cavity_ra1e5.prm)
+set(_cavity --set "geometry/cells per unit length=32" --set "time/output interval=50")
+set(_settling_prm ${_dir}/../../prm/settling_stokes.prm)
+set(_settling --set "geometry/cells per unit length=8" --set "time/output interval=5")
+set(_catalyst_prm ${_dir}/../../prm/catalyst_particle.prm)
+set(_catalyst ${_settling})
+# a sheared periodic suspension of 10 particles whose collision forces act
+set(_suspension_prm ${_dir}/sheared_suspension_short.prm)
+set(_suspension)
+set(_tight_solvers --set "linear solvers/velocity tolerance=1e-13" --set "linear solvers/pressure tolerance=1e-12"
+  --set "linear solvers/temperature tolerance=1e-13")
+macro(dlmfd_restart_test name np case t_half t_end)
+  add_test(NAME cli.restart_${name} COMMAND bash ${_restart} ${_${case}_prm} ${CMAKE_CURRENT_BINARY_DIR}/restart_${name}
+    ${np} ${np} ${np} ${t_half} ${t_end} exact ${_${case}} ${ARGN})
+  set_tests_properties(cli.restart_${name} PROPERTIES PROCESSORS ${np})
+endmacro()
+dlmfd_restart_test(cavity 1 cavity 0.01 0.02 --set "output/write vtu=true")
+dlmfd_restart_test(cavity_2_ranks 2 cavity 0.01 0.02 --set "output/write vtu=false")
+dlmfd_restart_test(settling 1 settling 0.2 0.4 --set "output/write vtu=true")
+dlmfd_restart_test(settling_2_ranks 2 settling 0.2 0.4)
+dlmfd_restart_test(catalyst_coupled 1 catalyst 0.1 0.2)
+dlmfd_restart_test(catalyst_coupled_2_ranks 2 catalyst 0.1 0.2)
+dlmfd_restart_test(fd_cavity 1 cavity 0.01 0.02 --set "discretisation=finite difference" --set "output/write vtu=false")
+dlmfd_restart_test(suspension 1 suspension 0.1 0.2)
+dlmfd_restart_test(suspension_2_ranks 2 suspension 0.1 0.2)
+# written on 1 rank, resumed on 2: the mesh is repartitioned on loading. Against the
+# uninterrupted 1-rank run the difference is the 2-rank round-off of the solvers
+# (the cavity with tight tolerances: within the 12 printed digits and 1e-12 of the final
+# state; the suspension: 3e-8 relative in its smallest particle forces, 1e-7 allowed)
+add_test(NAME cli.restart_cavity_1_to_2_ranks COMMAND bash ${_restart} ${_cavity_prm}
+  ${CMAKE_CURRENT_BINARY_DIR}/restart_1_to_2 1 1 2 0.01 0.02 1e-12 ${_cavity} ${_tight_solvers} --set "output/write vtu=false")
+add_test(NAME cli.restart_suspension_1_to_2_ranks COMMAND bash ${_restart} ${_suspension_prm}
+  ${CMAKE_CURRENT_BINARY_DIR}/restart_suspension_1_to_2 1 1 2 0.1 0.2 1e-7 ${_tight_solvers})
+set_tests_properties(cli.restart_cavity_1_to_2_ranks cli.restart_suspension_1_to_2_ranks PROPERTIES PROCESSORS 2)
+
+# a stop signal during the run: a checkpoint, exit 0, and the resumed run matches an uninterrupted one
+add_test(NAME cli.stop_sigterm COMMAND bash ${_dir}/stop_signal.sh $<TARGET_FILE:dlmfd> ${DEAL_II_MPIEXEC} 1 TERM
+  ${_cavity_prm} ${CMAKE_CURRENT_BINARY_DIR}/stop_sigterm 0.08 ${_cavity} --set "output/write vtu=false")
+add_test(NAME cli.stop_sigusr1_2_ranks COMMAND bash ${_dir}/stop_signal.sh $<TARGET_FILE:dlmfd> ${DEAL_II_MPIEXEC} 2 USR1
+  ${_suspension_prm} ${CMAKE_CURRENT_BINARY_DIR}/stop_sigusr1 0.3 --set "time/time step=0.001" --set "time/output interval=50")
+set_tests_properties(cli.stop_sigusr1_2_ranks PROPERTIES PROCESSORS 2)
+
+# checkpoints --resume cannot use: missing, changed parameters, truncated (the older one is then used)
+add_test(NAME cli.bad_checkpoints COMMAND bash ${_dir}/bad_checkpoints.sh $<TARGET_FILE:dlmfd>
+  ${_cavity_prm} ${CMAKE_CURRENT_BINARY_DIR}/bad_checkpoints ${_cavity} --set "output/write vtu=false")
+# an output directory that cannot be created
+dlmfd_cli_error_test(unwritable_output_directory "output directory|/proc/dlmfd_output" --set "output/output directory=/proc/dlmfd_output"
+  ${_dir}/../../prm/heated_cavity_ra1e3.prm)

@@ -1,14 +1,8 @@
 #!/usr/bin/env bash
 # restart.sh DLMFD MPIEXEC PRM WORK NP_FULL NP_FIRST NP_RESUME T_HALF T_END TOLERANCE [--set ...]...
 # Runs the case to T_END on NP_FULL ranks, and to T_HALF on NP_FIRST ranks
-# followed by --resume to T_END on NP_RESUME ranks, then compares:
-# - statistics.csv and particles.csv, every column but the wall time: the
-#   same rows, the same values (TOLERANCE = exact: the same digits; else
-#   the relative difference allowed);
-# - the final checkpoints (exact: state.txt without the timers, and the
-#   field data mesh_fixed.data, byte for byte; else state.txt's values to
-#   TOLERANCE relative); values below 1e-12 in size compare absolutely;
-# - the PVD series, if written: the same records.
+# followed by --resume to T_END on NP_RESUME ranks, then compares the two
+# (compare_runs.py: the tables, the final checkpoints, the PVD series).
 set -eu
 dlmfd=$1; mpiexec=$2; prm=$3; work=$4; np_full=$5; np_first=$6; np_resume=$7; t_half=$8; t_end=$9; tolerance=${10}
 shift 10
@@ -19,88 +13,4 @@ run "$np_full" "$@" --set "time/end time=$t_end" --set "output/output directory=
 run "$np_first" "$@" --set "time/end time=$t_half" --set "output/output directory=$work/split" "$prm" > "$work/first.log"
 run "$np_resume" --resume "$@" --set "time/end time=$t_end" --set "output/output directory=$work/split" "$prm" > "$work/resume.log"
 grep -q "resuming from" "$work/resume.log" || { echo "FAIL: the second run did not resume"; exit 1; }
-python3 - "$work/full" "$work/split" "$tolerance" <<'PY'
-import csv, glob, os, sys
-full, split, tolerance = sys.argv[1], sys.argv[2], sys.argv[3]
-exact = tolerance == "exact"
-tol = 0.0 if exact else float(tolerance)
-
-def close(x, y):
-    if exact:
-        return x == y
-    a, b = float(x), float(y)
-    # absolute 1e-12 for the values that are round-off (max |div u|, residuals)
-    return abs(a - b) <= tol * max(abs(a), abs(b)) or abs(a - b) <= 1e-12
-
-worst = 0.0
-def compare_tables(name):
-    global worst
-    a = list(csv.DictReader(open(os.path.join(full, name))))
-    b = list(csv.DictReader(open(os.path.join(split, name))))
-    if len(a) != len(b) or len(a) == 0:
-        sys.exit(f"FAIL: {name}: {len(a)} rows uninterrupted, {len(b)} resumed")
-    for ra, rb in zip(a, b):
-        for col in ra:
-            if col == "wall_time" or (not exact and col.startswith(("it_", "uzawa_it"))):
-                continue
-            if not close(ra[col], rb[col]):
-                sys.exit(f"FAIL: {name}: step {ra['step']} column {col}: {ra[col]} uninterrupted, {rb[col]} resumed")
-            if not exact:
-                x, y = float(ra[col]), float(rb[col])
-                if abs(x - y) > 1e-12:
-                    worst = max(worst, abs(x - y) / max(abs(x), abs(y)))
-    return len(a)
-
-rows = compare_tables("statistics.csv")
-message = f"statistics.csv: {rows} rows"
-if os.path.exists(os.path.join(full, "particles.csv")):
-    message += f", particles.csv: {compare_tables('particles.csv')} rows"
-
-def records(file):
-    """The records of a state file except the timers: name -> list of values."""
-    lines = open(file).read().split("\n")
-    out, i = {}, 0
-    while i < len(lines) and lines[i] != "end":
-        name, kind, count = lines[i].split()
-        values = lines[i + 1:i + 1 + int(count)]
-        if not name.startswith("timer_"):
-            out[name] = values
-        i += 1 + int(count)
-    return out
-
-last = lambda d: max(glob.glob(os.path.join(d, "checkpoint-*[0-9]")), key=lambda p: int(p.rsplit("-", 1)[1]))
-ca, cb = last(full), last(split)
-if os.path.basename(ca) != os.path.basename(cb):
-    sys.exit(f"FAIL: the last checkpoints differ: {ca} vs {cb}")
-ra, rb = records(os.path.join(ca, "state.txt")), records(os.path.join(cb, "state.txt"))
-if ra.keys() != rb.keys():
-    sys.exit(f"FAIL: state.txt records differ: {sorted(ra)} vs {sorted(rb)}")
-n_values = 0
-for name in ra:
-    if len(ra[name]) != len(rb[name]):
-        sys.exit(f"FAIL: state.txt record {name}: {len(ra[name])} vs {len(rb[name])} values")
-    for x, y in zip(ra[name], rb[name]):
-        if name.endswith("_files"):
-            ok = x == y
-        elif exact:
-            ok = x == y
-        else:
-            a, b = float.fromhex(x), float.fromhex(y)
-            ok = abs(a - b) <= tol * max(abs(a), abs(b), 1e-300) or abs(a - b) < 1e-14
-        if not ok:
-            sys.exit(f"FAIL: state.txt record {name}: {x} uninterrupted, {y} resumed")
-        n_values += 1
-message += f"; final state: {n_values} values"
-if exact:
-    fa, fb = open(os.path.join(ca, "mesh_fixed.data"), "rb").read(), open(os.path.join(cb, "mesh_fixed.data"), "rb").read()
-    if fa != fb:
-        sys.exit("FAIL: the final field data (mesh_fixed.data) differ")
-    message += f", field data {len(fa)} bytes"
-for pvd in glob.glob(os.path.join(full, "*.pvd")):
-    other = os.path.join(split, os.path.basename(pvd))
-    series = lambda f: [l for l in open(f) if not l.startswith("#")]  # without deal.II's time stamp
-    if not os.path.exists(other) or series(pvd) != series(other):
-        sys.exit(f"FAIL: {os.path.basename(pvd)} differs")
-    message += f", {os.path.basename(pvd)} identical"
-print(f"PASS ({'bit-identical' if exact else 'relative ' + tolerance + f', largest {worst:.1e}'}): " + message)
-PY
+python3 "$(dirname "$0")/compare_runs.py" "$work/full" "$work/split" "$tolerance"
