@@ -1,7 +1,7 @@
 // dlmfd: run a case from a deal.II parameter file.
 //
 //   dlmfd [--resume] [--set "subsection/entry=value"]... case.prm
-//   dlmfd --help | --print-parameters
+//   dlmfd --help | --print-parameters[=json]
 //
 // Every error the input or the run can cause ends with one line on stderr
 // and exit code 1.
@@ -20,7 +20,7 @@ namespace
 {
   const char *usage =
     "usage: dlmfd [--resume] [--set \"subsection/entry=value\"]... case.prm\n"
-    "       dlmfd --help | --print-parameters\n"
+    "       dlmfd --help | --print-parameters[=json]\n"
     "\n"
     "Runs the case described by the deal.II parameter file case.prm. --set overrides\n"
     "one entry after the file is read (repeatable; e.g. --set \"physics/Grashof number=1e4\").\n"
@@ -29,11 +29,11 @@ namespace
     "SIGINT or SIGUSR1 stop a run after the current step with a checkpoint (exit code 0).\n"
     "The entries, their documentation and defaults:\n";
 
-  void print_parameters(std::ostream &out)
+  void print_parameters(std::ostream &out, const bool json = false)
   {
     dealii::ParameterHandler prm;
     dlmfd::Parameters::declare_parameters(prm);
-    prm.print_parameters(out, dealii::ParameterHandler::PRM);
+    prm.print_parameters(out, json ? dealii::ParameterHandler::JSON : dealii::ParameterHandler::PRM);
   }
 } // namespace
 
@@ -63,10 +63,11 @@ int main(int argc, char **argv)
                 }
               return 0;
             }
-          if (a == "--print-parameters")
+          if (a == "--print-parameters" || a == "--print-parameters=json")
             {
+              // json: with each entry's pattern (the parameter sweep of tests/cli reads it)
               if (root)
-                print_parameters(std::cout);
+                print_parameters(std::cout, a != "--print-parameters");
               return 0;
             }
           if (a == "--resume")

@@ -1,4 +1,5 @@
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/core/expression.h>
 #include <dlmfd/core/parameters.h>
 
 #include <boost/crc.hpp>
@@ -663,8 +664,46 @@ namespace dlmfd
       fail({"geometry"}, "length", "length times cells per unit length must be a whole number (uniform square cells)");
     if (!whole(geometry.height * geometry.cells_per_unit_length))
       fail({"geometry"}, "height", "height times cells per unit length must be a whole number (uniform square cells)");
+    {
+      // the velocity unknowns must fit deal.II's global index type (32 bits in Debian's build)
+      const double nx = geometry.length * geometry.cells_per_unit_length;
+      const double ny = geometry.height * geometry.cells_per_unit_length;
+      const double n_velocity_dofs = 2. * (nx + 1.) * (ny + 1.);
+      if (n_velocity_dofs > static_cast<double>(std::numeric_limits<types::global_dof_index>::max()))
+        {
+          char m[200];
+          std::snprintf(m, sizeof(m), "%.0f x %.0f cells have %.3g velocity unknowns, beyond deal.II's index range (%.3g)",
+                        nx, ny, n_velocity_dofs, static_cast<double>(std::numeric_limits<types::global_dof_index>::max()));
+          fail({"geometry"}, "cells per unit length", m);
+        }
+    }
     if (geometry.n_cells_x() < 2 || geometry.n_cells_y() < 2)
       fail({"geometry"}, "cells per unit length", "the mesh needs at least 2 cells in each direction");
+    // every expression, also one the run would not evaluate (an exact
+    // solution that is not enabled): a typo is reported before the set-up
+    auto expression = [&](const std::string &sub, const std::string &entry, const std::string &value,
+                          const unsigned int n_components) {
+      try
+        {
+          make_function<2>(value, n_components, sub + "/" + entry);
+        }
+      catch (const InputError &e)
+        {
+          const unsigned int line  = file.empty() ? 0 : find_entry_line(file, {sub}, entry);
+          const std::string  where = file.empty() ? std::string() :
+                                                    file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
+          throw InputError(where + e.what());
+        }
+    };
+    for (const auto &[sub, fields] : {std::make_pair("initial conditions", &initial.fields),
+                                      std::make_pair("exact solution", &exact.fields)})
+      {
+        expression(sub, "velocity", fields->velocity, 2);
+        expression(sub, "pressure", fields->pressure, 1);
+        expression(sub, "temperature", fields->temperature, 1);
+      }
+    expression("sources", "momentum source", sources.momentum_source, 2);
+    expression("sources", "heat source", sources.heat_source, 1);
     if (discretisation == Discretisation::finite_difference && fe.temperature_theta != 0.5)
       fail({"finite element"}, "temperature theta",
            "the finite-difference temperature step is the ADI Crank-Nicolson of (59): theta must be 0.5");

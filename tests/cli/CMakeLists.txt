@@ -146,3 +146,8 @@ add_test(NAME cli.bad_checkpoints COMMAND bash ${_dir}/bad_checkpoints.sh $<TARG
 # an output directory that cannot be created
 dlmfd_cli_error_test(unwritable_output_directory "output directory|/proc/dlmfd_output" --set "output/output directory=/proc/dlmfd_output"
   ${_dir}/../../prm/heated_cavity_ra1e3.prm)
+# every entry of --print-parameters: a wrong type, out of range and empty (one line naming it, exit 1),
+# and the limits of its range (a run that finishes or ends with one line; no crash, hang or NaN)
+add_test(NAME cli.parameter_sweep COMMAND python3 ${_dir}/parameter_sweep.py $<TARGET_FILE:dlmfd> ${_dir}/sweep_base.prm
+  ${CMAKE_CURRENT_BINARY_DIR}/parameter_sweep)
+set_tests_properties(cli.parameter_sweep PROPERTIES PROCESSORS 2)
