@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -66,7 +67,9 @@ namespace dlmfd
                   fields.push_back(f);
                 if (fields.size() != names.size())
                   break;
-                if (std::stod(fields[column]) > last_step)
+                char        *end  = nullptr;
+                const double step = std::strtod(fields[column].c_str(), &end);
+                if (end == fields[column].c_str() || *end != '\0' || step > last_step)
                   break;
                 kept.push_back(line);
               }

@@ -444,15 +444,7 @@ namespace dlmfd
     header.step      = step;
     header.time      = time;
     header.wall_time = wall_time();
-    // the timers so far, resumed segments included
-    const auto totals = timers.get_summary_data(TimerOutput::total_wall_time);
-    const auto counts = timers.get_summary_data(TimerOutput::n_calls);
-    auto       sums   = timers_before;
-    for (const auto &[name, seconds] : totals)
-      {
-        sums[name].first += counts.at(name);
-        sums[name].second += seconds;
-      }
+    const auto sums = timer_totals();
     checkpoints.write(header, parameters.entries, fluid_mesh, field_state(), [&](StateWriter &out) {
       std::vector<std::string> sections;
       std::vector<double>      calls, seconds, times;
@@ -552,9 +544,8 @@ namespace dlmfd
   }
 
   template <int dim>
-  void Simulation<dim>::write_timing() const
+  std::map<std::string, std::pair<double, double>> Simulation<dim>::timer_totals() const
   {
-    // wall time per sub-step, for the benchmarks (resumed segments included)
     const auto totals = timers.get_summary_data(TimerOutput::total_wall_time);
     const auto counts = timers.get_summary_data(TimerOutput::n_calls);
     auto       sums   = timers_before;
@@ -563,6 +554,14 @@ namespace dlmfd
         sums[name].first += counts.at(name);
         sums[name].second += seconds;
       }
+    return sums;
+  }
+
+  template <int dim>
+  void Simulation<dim>::write_timing() const
+  {
+    // wall time per sub-step, for the benchmarks (resumed segments included)
+    const auto sums = timer_totals();
     if (Utilities::MPI::this_mpi_process(comm) != 0)
       return;
     std::ofstream f(parameters.output.directory + "/timing.csv");

@@ -83,6 +83,8 @@ namespace dlmfd
     void                     write_particle_rows(unsigned int step, double time);
     void                     write_wall_nusselt() const;
     void                     write_timing() const;
+    /// Calls and seconds per timer section, resumed segments included.
+    std::map<std::string, std::pair<double, double>> timer_totals() const;
     void                     shift_channel_if_needed();
     void                     print_progress(unsigned int step, double time) const;
     /// The field vectors a checkpoint holds: the flow's, then the temperature's.
