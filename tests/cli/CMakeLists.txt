@@ -151,3 +151,8 @@ dlmfd_cli_error_test(unwritable_output_directory "output directory|/proc/dlmfd_o
 add_test(NAME cli.parameter_sweep COMMAND python3 ${_dir}/parameter_sweep.py $<TARGET_FILE:dlmfd> ${_dir}/sweep_base.prm
   ${CMAKE_CURRENT_BINARY_DIR}/parameter_sweep)
 set_tests_properties(cli.parameter_sweep PROPERTIES PROCESSORS 2)
+# the isotherm pictures (doc/plot_isotherms.py reads the VTU without VTK): the plain sheared
+# Couette cell (no particle) keeps T = y and u = y - 8 exactly; the reader must give them back
+add_test(NAME cli.isotherm_picture
+  COMMAND bash -c "rm -rf iso && $<TARGET_FILE:dlmfd> --set 'particles/particles=' --set 'geometry/cells per unit length=4' --set 'time/end time=0.02' --set 'time/output interval=1' --set 'output/write vtu=true' --set 'output/verbose=false' --set 'output/output directory=iso' ${_dir}/../../prm/sheared_particle.prm && /usr/bin/python3 ${_dir}/../../doc/plot_isotherms.py iso --compare y && /usr/bin/python3 ${_dir}/../../doc/plot_isotherms.py iso --field velocity:0 --compare 'y - 8' && /usr/bin/python3 ${_dir}/../../doc/plot_isotherms.py iso --out iso/isotherms.png && test -s iso/isotherms.png"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
