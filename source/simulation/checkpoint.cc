@@ -259,8 +259,8 @@ namespace dlmfd
     header.wall_time  = in.scalar("wall_time");
     header.ranks      = static_cast<unsigned int>(in.scalar("ranks"));
     parameter_entries = in.strings("parameters");
-    in.strings("fields");
-    const auto files = in.strings("files");
+    header.fields     = in.strings("fields");
+    const auto files  = in.strings("files");
     in.finish();
     for (const auto &f : files)
       {
@@ -358,20 +358,12 @@ namespace dlmfd
   template <int dim>
   void Checkpoint<dim>::load_fields(const CheckpointHeader &header, const std::vector<StateVector<dim>> &fields)
   {
-    std::vector<std::string> saved;
-    {
-      StateReader in(header.directory + "/checkpoint.txt");
-      for (const char *record : {"format", "step", "time", "wall_time", "ranks"})
-        in.scalar(record);
-      in.strings("parameters");
-      saved = in.strings("fields");
-    }
     std::vector<std::string> names;
     for (const auto &group : by_dof_handler(fields))
       for (const auto *f : group)
         names.push_back(f->name);
-    if (names != saved)
-      throw RunError(header.directory + ": holds the fields <" + join(saved) +
+    if (names != header.fields)
+      throw RunError(header.directory + ": holds the fields <" + join(header.fields) +
                      ">, this run has <" + join(names) + ">");
 
     using Transfer = parallel::distributed::SolutionTransfer<dim, TrilinosWrappers::MPI::Vector>;

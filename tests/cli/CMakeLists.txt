@@ -124,9 +124,9 @@ dlmfd_restart_test(fd_cavity 1 cavity 0.01 0.02 --set "discretisation=finite dif
 dlmfd_restart_test(suspension 1 suspension 0.1 0.2)
 dlmfd_restart_test(suspension_2_ranks 2 suspension 0.1 0.2)
 # written on 1 rank, resumed on 2: the mesh is repartitioned on loading. Against the
-# uninterrupted 1-rank run the difference is the 2-rank round-off of the solvers
-# (the cavity with tight tolerances: within the 12 printed digits and 1e-12 of the final
-# state; the suspension: 3e-8 relative in its smallest particle forces, 1e-7 allowed)
+# uninterrupted 1-rank run the difference is the 2-rank round-off of the solvers, not
+# the restart; in the suspension its smallest particle forces carry most of it
+# (doc/verification.md, section 12)
 add_test(NAME cli.restart_cavity_1_to_2_ranks COMMAND bash ${_restart} ${_cavity_prm}
   ${CMAKE_CURRENT_BINARY_DIR}/restart_1_to_2 1 1 2 0.01 0.02 1e-12 ${_cavity} ${_tight_solvers} --set "output/write vtu=false")
 add_test(NAME cli.restart_suspension_1_to_2_ranks COMMAND bash ${_restart} ${_suspension_prm}

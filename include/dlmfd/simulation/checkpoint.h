@@ -36,7 +36,8 @@ namespace dlmfd
     double       time      = 0.;
     double       wall_time = 0.; // of the run so far, resumed segments included
     unsigned int ranks     = 1;
-    std::string  directory;      // the checkpoint's directory (when found)
+    std::string  directory;          // the checkpoint's directory (when found)
+    std::vector<std::string> fields; // the names of the field vectors it holds, in order
   };
 
   /// The first parameter entry ("subsection/entry = value") of @p saved that
