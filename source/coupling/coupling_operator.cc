@@ -116,6 +116,27 @@ namespace dlmfd
     f.compress(VectorOperation::add);
   }
 
+  void CouplingOperator::spread_on_dirichlet_rows(const Vector<double> &lambda,
+                                                  const AffineConstraints<double> &fluid_constraints,
+                                                  TrilinosWrappers::MPI::Vector &f) const
+  {
+    std::vector<types::global_dof_index> rows;
+    std::vector<double>                  values;
+    for (const auto &e : plain)
+      if (fluid_constraints.is_constrained(e.fluid_dof))
+        {
+          // a periodic copy is moved to its master by spread(), not dropped
+          const auto *entries = fluid_constraints.get_constraint_entries(e.fluid_dof);
+          if (entries == nullptr || entries->empty())
+            {
+              rows.push_back(e.fluid_dof);
+              values.push_back(e.value * lambda(e.multiplier_dof));
+            }
+        }
+    f.add(rows, values);
+    f.compress(VectorOperation::add);
+  }
+
   void CouplingOperator::sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
   {
     // called once per Uzawa iteration: the local index of each entry's

@@ -319,6 +319,7 @@ namespace dlmfd
 
     // lambda^{n+1} = lambda^n + dlambda and the responses of T_f and T_s to it
     lambda += dlambda;
+    lambda_of_fluid_step = lambda;
     force = 0.;
     C->spread(dlambda, force);
     chi = 0.;
@@ -340,6 +341,7 @@ namespace dlmfd
   void SolidTemperature::solve_simple(const double time)
   {
     // (66): the fluid with the old multiplier lambda_T^n
+    lambda_of_fluid_step = lambda;
     force = 0.;
     C->spread(lambda, force);
     fluid.make_mass_consistent(force);
@@ -516,5 +518,14 @@ namespace dlmfd
     in.read("solid_temperature_multiplier", lambda);
     multiplier_oscillation.load(in, "solid_temperature_oscillation");
     T_s_new = T_s;
+  }
+
+  std::array<double, 4> SolidTemperature::multiplier_wall_nusselt_numbers() const
+  {
+    if (lambda_of_fluid_step.size() != lambda.size())
+      return {};
+    owned_scratch = 0.;
+    C->spread_on_dirichlet_rows(lambda_of_fluid_step, *field.constraints, owned_scratch);
+    return fluid.wall_nusselt_numbers(owned_scratch);
   }
 } // namespace dlmfd

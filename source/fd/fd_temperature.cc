@@ -209,10 +209,14 @@ namespace dlmfd::fd
 
   std::array<double, 4> FiniteDifferenceTemperature::wall_nusselt_numbers() const
   {
-    std::array<double, 4> nusselt{};
     if (T.empty())
-      return nusselt;
-    const auto residual = wall_residual();
+      return {};
+    return wall_nusselt_numbers(wall_residual());
+  }
+
+  std::array<double, 4> FiniteDifferenceTemperature::wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &residual) const
+  {
+    std::array<double, 4> nusselt{};
     for (unsigned int s = 0; s < n_sides; ++s)
       {
         double flux = 0;

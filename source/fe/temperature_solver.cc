@@ -345,7 +345,12 @@ namespace dlmfd
   template <int dim>
   std::array<double, n_sides> TemperatureSolver<dim>::wall_nusselt_numbers() const
   {
-    const auto                  residual = wall_residual();
+    return wall_nusselt_numbers(wall_residual());
+  }
+
+  template <int dim>
+  std::array<double, n_sides> TemperatureSolver<dim>::wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &residual) const
+  {
     std::array<double, n_sides> nusselt{};
     for (unsigned int s = 0; s < n_sides; ++s)
       {

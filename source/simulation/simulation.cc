@@ -107,7 +107,7 @@ namespace dlmfd
       {
         columns.push_back("heat_content");
         if (plate_system())
-          for (const char *c : {"k_e", "c", "k_d"})
+          for (const char *c : {"k_e", "k_e_contact", "c", "k_d"})
             columns.push_back(c);
       }
     columns.push_back("wall_time");
@@ -177,7 +177,10 @@ namespace dlmfd
               }
             c *= parameters.particles.excess_conductivity() / (moment.size() * gradient);
             const double phi = particle_area / (parameters.geometry.length * parameters.geometry.height);
-            row["k_e"] = nusselt[3] / gradient;
+            // k_e: the paper's (83), the fluid's k_f dT/dy at the top plate; k_e_contact
+            // adds the heat the solid conducts where a particle touches the plate
+            row["k_e"]         = nusselt[3] / gradient;
+            row["k_e_contact"] = (nusselt[3] - solid.multiplier_wall_nusselt_numbers()[3]) / gradient;
             row["c"]   = c;
             row["k_d"] = 1. + c * phi;
           }

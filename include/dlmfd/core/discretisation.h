@@ -129,6 +129,9 @@ namespace dlmfd
     /// (the wall Nusselt number, positive on a heating wall), from the
     /// residual of the discrete (60) at the wall nodes.
     virtual std::array<double, 4> wall_nusselt_numbers() const = 0;
+    /// The same sum over the wall nodes for a nodal heat @p heat (condensed
+    /// layout, owned): its part of each wall's Nusselt number.
+    virtual std::array<double, 4> wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &heat) const = 0;
     /// The local Nusselt number along @p side, (coordinate, Nu), on rank 0.
     virtual std::vector<std::pair<double, double>> local_wall_nusselt(unsigned int side) const = 0;
 

@@ -34,6 +34,10 @@ namespace dlmfd
     /// f += C lambda, condensed (rows of constrained fluid DoFs moved to
     /// their masters or dropped); f is a non-ghosted vector; compresses.
     void spread(const Vector<double> &lambda, TrilinosWrappers::MPI::Vector &f) const;
+    /// f += C lambda on the rows of the fluid DoFs that a Dirichlet
+    /// condition constrains (the heat that spread() drops there); compresses.
+    void spread_on_dirichlet_rows(const Vector<double> &lambda, const AffineConstraints<double> &fluid_constraints,
+                                  TrilinosWrappers::MPI::Vector &f) const;
 
     /// s = C^T u: s_j = sum_q u_h(x_q) psi_j(x_q) w_q (u ghosted), summed over ranks.
     void sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const;

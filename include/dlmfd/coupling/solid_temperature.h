@@ -84,6 +84,15 @@ namespace dlmfd
     std::vector<double> mean_temperature() const;
     /// int_dP n_y T_s = int_P dT_s/dy per particle, for (81).
     std::vector<double> boundary_flux_moment() const;
+    /// The part of each wall's Nusselt number that the multiplier force of
+    /// the last fluid step puts on the wall's Dirichlet nodes, where the
+    /// fluid's wall flux (the residual of (60)) leaves it out: nonzero only
+    /// where a particle's coupling points reach the cells at the wall (a
+    /// particle in contact), where it is the heat the solid conducts through
+    /// its part of the wall. The flux with it: wall_nusselt_numbers() minus
+    /// this. (For the simple scheme with a consistent mass, the M M_L^-1 of
+    /// its force is left out: the lumped form.)
+    std::array<double, 4> multiplier_wall_nusselt_numbers() const;
     /// The disk mesh's area per particle.
     const std::vector<double> &areas() const { return area; }
     /// Heat the particle gives to the fluid per unit time, in units of
@@ -150,6 +159,7 @@ namespace dlmfd
     std::vector<double>  area;
 
     Vector<double> T_s, T_s_old, T_s_new, lambda, b_s;
+    Vector<double> lambda_of_fluid_step; // the multiplier the last fluid step saw
     double         amplification = 0.;
     double         lambda_change = 0.;
     OscillationMonitor multiplier_oscillation; // of the simple scheme's lambda_T
