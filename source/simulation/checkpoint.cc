@@ -130,10 +130,12 @@ namespace dlmfd
     }
   } // namespace
 
-  std::string changed_state_entry(const std::vector<std::string> &saved, const std::vector<std::string> &current)
+  std::string changed_state_entry(const std::vector<std::string> &saved, const std::vector<std::string> &current,
+                                  const std::vector<std::string> &defaults)
   {
-    const auto before = by_path(saved);
-    const auto now    = by_path(current);
+    const auto before  = by_path(saved);
+    const auto now     = by_path(current);
+    const auto initial = by_path(defaults);
     for (const auto &[path, value] : before)
       {
         if (may_change_on_resume(path))
@@ -146,7 +148,11 @@ namespace dlmfd
       }
     for (const auto &[path, value] : now)
       if (!may_change_on_resume(path) && before.find(path) == before.end())
-        return path + " (not in the checkpoint)";
+        {
+          const auto d = initial.find(path);
+          if (d == initial.end() || d->second != value)
+            return path + " = " + value + " (not in the checkpoint, and not its default)";
+        }
     return "";
   }
 
@@ -331,8 +337,10 @@ namespace dlmfd
     chosen = Utilities::MPI::broadcast(comm, chosen, 0);
 
     std::vector<std::string> saved;
-    const CheckpointHeader   header  = read_header(chosen, saved);
-    const std::string        changed = changed_state_entry(saved, parameter_entries);
+    const CheckpointHeader   header = read_header(chosen, saved);
+    ParameterHandler         declared;
+    Parameters::declare_parameters(declared);
+    const std::string changed = changed_state_entry(saved, parameter_entries, flatten(declared));
     if (!changed.empty())
       throw RunError(chosen + ": the parameters change <" + changed +
                      ">; a resumed run may change only the end time, the output and steady-state entries and the "

@@ -44,7 +44,10 @@ namespace dlmfd
   /// @p current changes and that would change the state, or "" if none: a
   /// resumed run may change the end time, the output interval, the
   /// steady-state tolerance, the checkpoint intervals and the output entries.
-  std::string changed_state_entry(const std::vector<std::string> &saved, const std::vector<std::string> &current);
+  /// An entry the checkpoint does not know (one that a later version of the
+  /// code declared) passes if @p current has it at its value in @p defaults.
+  std::string changed_state_entry(const std::vector<std::string> &saved, const std::vector<std::string> &current,
+                                  const std::vector<std::string> &defaults = {});
 
   template <int dim>
   class Checkpoint
