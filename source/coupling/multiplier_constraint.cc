@@ -1,7 +1,6 @@
 #include <dlmfd/coupling/multiplier_constraint.h>
 #include <dlmfd/core/input_error.h>
-
-#include <Epetra_Import.h>
+#include <dlmfd/core/profile.h>
 
 #include <cstdio>
 
@@ -23,22 +22,23 @@ namespace dlmfd
     , max_iterations(parameters.uzawa_max_iterations)
     , comm(comm)
     , lambda(multiplier.n_dofs())
+    , field_correction(field, comm)
   {
-    owned_scratch.reinit(field.dof_handler->locally_owned_dofs(), comm);
-    // laid out like the field's new solution, so that the correction adds to
-    // it entry by entry, ghosts included
-    ghosted_scratch.reinit(*field.new_solution);
-    // the owned -> ghosted exchange of every correction, planned once (an
-    // assignment between the two layouts would plan it every time)
-    owned_to_ghosted =
-      std::make_unique<Epetra_Import>(ghosted_scratch.trilinos_vector().Map(), owned_scratch.trilinos_vector().Map());
     update_geometry();
   }
 
   void MultiplierConstraint::update_geometry()
   {
-    C = std::make_unique<CouplingOperator>(multiplier_support, *field.dof_handler, *field.constraints, locator, comm);
-    schur_matrix.reinit(*C, multiplier_support, field, comm);
+    const ProfileScope scope(name + ": locate points, assemble and factorise A");
+    {
+      const ProfileScope locate(name + ": locate points, coupling entries");
+      C = std::make_unique<CouplingOperator>(multiplier_support, *field.dof_handler, *field.constraints, locator, comm);
+    }
+    {
+      const ProfileScope assemble(name + ": assemble A");
+      schur_matrix.reinit(*C, multiplier_support, field, comm);
+    }
+    const ProfileScope factorise(name + ": factorise A");
     // overlap 1: each rank's block takes the rows one coupling away, so that
     // particles that share fluid nodes with a particle of another rank are
     // not cut apart (the iterations this saves: doc/method.md)
@@ -48,18 +48,6 @@ namespace dlmfd
   void MultiplierConstraint::add_old_multiplier_force(TrilinosWrappers::MPI::Vector &f) const
   {
     C->spread(lambda, f);
-  }
-
-  void MultiplierConstraint::correction(const Vector<double> &v, const double dt) const
-  {
-    owned_scratch = 0.;
-    C->spread(v, owned_scratch);
-    owned_scratch.scale(*field.inverse_lumped_mass);
-    owned_scratch *= dt;
-    field.homogeneous_constraints->distribute(owned_scratch); // periodic copies
-    const int error =
-      ghosted_scratch.trilinos_vector().Import(owned_scratch.trilinos_vector(), *owned_to_ghosted, Insert);
-    AssertThrow(error == 0, ExcMessage("the ghost exchange of a multiplier correction failed"));
   }
 
   std::string MultiplierConstraint::failure_message(const unsigned int iterations, const double residual,
@@ -109,6 +97,7 @@ namespace dlmfd
     // over all particles at once (the blocks are apart), inverted
     std::vector<FullMatrix<double>> inverse_blocks(N, FullMatrix<double>(3, 3)), S_blocks(N, FullMatrix<double>(3, 3));
     {
+      const ProfileScope scope(name + ": particle blocks of S");
       Vector<double> e(m), local(9 * N);
       VectorType     Re(owned, comm), z(owned, comm);
       for (unsigned int k = 0; k < 3; ++k)
@@ -169,6 +158,7 @@ namespace dlmfd
     R.apply_transpose(dlambda, b);
     b -= bodies.rhs;
     const double outer_target = tolerance * std::max(b.l2_norm(), 1e-300);
+    const ProfileScope outer_scope(name + ": CG on the particle velocities");
     bodies.outer_iterations =
       uzawa_cg(multiplier_operator(m, S), multiplier_operator(m, block_jacobi), W, b, outer_target, max_iterations,
                [&](const unsigned int k, const double residual) {
@@ -193,6 +183,7 @@ namespace dlmfd
   UzawaResult MultiplierConstraint::enforce(const Vector<double> &g, const double dt, const double time,
                                             FreeParticles *bodies)
   {
+    const ProfileScope scope(name + ": enforce");
     // residual of the constraint for the current field: r = g - C^T x*
     Vector<double> r(g.size()), s(g.size());
     C->sample(*field.new_solution, s);
@@ -228,19 +219,22 @@ namespace dlmfd
     TrilinosWrappers::MPI::Vector r_owned, dlambda_owned(schur_matrix.owned_dofs(), comm);
     schur_matrix.restrict_to_owned(r, r_owned);
     const bool   free = bodies && bodies->motions->n_particles() > 0;
-    unsigned int k    = solve(r_owned, target, dt, time, dlambda_owned);
-    if (free)
-      k += solve_with_bodies(target, dt, time, *bodies, dlambda_owned);
-    const Vector<double> dlambda(dlambda_owned); // gathered on every rank
+    unsigned int k    = 0;
+    {
+      const ProfileScope solve_scope(name + ": Uzawa solves");
+      k = solve(r_owned, target, dt, time, dlambda_owned);
+      if (free)
+        k += solve_with_bodies(target, dt, time, *bodies, dlambda_owned);
+    }
+    const ProfileScope   gather_scope(name + ": gather dlambda, correct, sample the residual");
+    Vector<double>       dlambda;
+    schur_matrix.gather(dlambda_owned, dlambda); // on every rank
 
     // x^{n+1} = x* + dt M_L^-1 C dlambda, lambda^{n+1} = lambda^n + dlambda
     if (dlambda.linfty_norm() > 0)
       {
-        // added entry by entry, owned and ghost entries alike (the ghosts
-        // are copies on both sides): no exchange
-        correction(dlambda, dt);
-        const int error = field.new_solution->trilinos_vector().Update(1., ghosted_scratch.trilinos_vector(), 1.);
-        AssertThrow(error == 0, ExcMessage("the multiplier correction of the field failed"));
+        const ProfileScope correction_scope(name + ": field correction dt M_L^-1 C dlambda");
+        field_correction.add_to_field(*C, dlambda, dt);
         lambda += dlambda;
       }
 

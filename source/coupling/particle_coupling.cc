@@ -1,4 +1,5 @@
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/core/profile.h>
 #include <dlmfd/coupling/particle_coupling.h>
 
 #include <deal.II/numerics/data_out.h>
@@ -59,6 +60,7 @@ namespace dlmfd
 
   void ParticleCoupling::update_geometry()
   {
+    const ProfileScope scope("particles: rigid targets, motions and blocks");
     const auto &C = rigid->coupling();
     // (53): u = U + omega x r, sampled like the fluid velocity
     rigid_target = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
@@ -157,6 +159,7 @@ namespace dlmfd
     rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
     motion.set_velocities(bodies.velocity, dt);
     // (72): U^{n+1} from U* with the lubrication and repulsive forces
+    const ProfileScope scope("particles: collision sub-step (72)");
     collisions.step(state, motion.old_velocities(), dt);
   }
 
@@ -164,8 +167,11 @@ namespace dlmfd
   {
     if (parameters.particles.motion == ParticleParameters::Motion::fixed)
       return;
-    motion.move(dt, time);
-    collisions.check_overlap(state, time, free_motion());
+    {
+      const ProfileScope scope("particles: move, overlap check");
+      motion.move(dt, time);
+      collisions.check_overlap(state, time, free_motion());
+    }
     update_positions();
   }
 
@@ -178,10 +184,13 @@ namespace dlmfd
 
   void ParticleCoupling::update_positions()
   {
-    if (disk)
-      disk->move(state);
-    if (collocation)
-      collocation->move(state);
+    {
+      const ProfileScope scope("particles: move the Lagrangian meshes");
+      if (disk)
+        disk->move(state);
+      if (collocation)
+        collocation->move(state);
+    }
     rigid->update_geometry();
     if (surface)
       {

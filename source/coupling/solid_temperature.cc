@@ -46,6 +46,7 @@ namespace dlmfd
     for (auto *v : {&force, &owned_scratch, &T_f, &chi})
       v->reinit(owned, comm);
     ghosted_scratch.reinit(owned, relevant, comm);
+    fluid_mass_inverse = std::make_unique<FieldCorrection>(field, comm);
 
     const unsigned int n = disk.n_dofs();
     for (auto *v : {&T_s, &T_s_old, &T_s_new, &lambda, &b_s})
@@ -366,12 +367,7 @@ namespace dlmfd
 
   void SolidTemperature::apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const
   {
-    owned_scratch = 0.;
-    C->spread(w, owned_scratch);
-    owned_scratch.scale(*field.inverse_lumped_mass);
-    field.homogeneous_constraints->distribute(owned_scratch);
-    ghosted_scratch = owned_scratch;
-    C->sample(ghosted_scratch, v);
+    C->sample(fluid_mass_inverse->compute(*C, w, 1.), v);
   }
 
   double SolidTemperature::estimate_amplification() const

@@ -1,5 +1,6 @@
 #include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/core/profile.h>
 #include <dlmfd/simulation/simulation.h>
 #include <dlmfd/simulation/stop_signals.h>
 
@@ -544,6 +545,7 @@ namespace dlmfd
   {
     write_wall_nusselt();
     write_timing();
+    Profile::process().write(parameters.output.directory + "/profile.csv", comm);
   }
 
   template <int dim>

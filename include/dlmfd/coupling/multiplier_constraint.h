@@ -41,18 +41,17 @@
 // velocities, which every rank holds (R^T x is a sum over each particle's
 // DoFs on its owner, then one reduction of 3N numbers). The multiplier lambda
 // itself stays replicated between the solves: it is gathered once per solve,
-// for the field correction and the diagnostics.
+// for the field correction and the diagnostics (SchurMatrix::gather).
 #pragma once
 
 #include <dlmfd/core/state_archive.h>
 #include <dlmfd/coupling/coupling_operator.h>
+#include <dlmfd/coupling/field_correction.h>
 #include <dlmfd/coupling/particle_blocks.h>
 #include <dlmfd/coupling/schur_matrix.h>
 #include <dlmfd/coupling/uzawa_cg.h>
 
 #include <deal.II/lac/full_matrix.h>
-
-#include <Epetra_Import.h>
 
 #include <memory>
 #include <string>
@@ -132,8 +131,6 @@ namespace dlmfd
     void load(StateReader &in) { in.read(record_name(name + " multiplier"), lambda); }
 
   private:
-    /// dt M_L^-1 C v into ghosted_scratch (constraints distributed).
-    void correction(const Vector<double> &v, double dt) const;
     /// Uzawa CG on dt A x = b from the given x, to |b - dt A x| <= target,
     /// preconditioned by the exact inverse of each rank's part of A.
     unsigned int solve(const TrilinosWrappers::MPI::Vector &b, double target, double dt, double time,
@@ -162,8 +159,6 @@ namespace dlmfd
     // one rank A^-1 itself)
     TrilinosWrappers::PreconditionBlockwiseDirect local_inverse;
     UzawaResult                       last_result;
-
-    mutable TrilinosWrappers::MPI::Vector owned_scratch, ghosted_scratch;
-    std::unique_ptr<Epetra_Import>        owned_to_ghosted;
+    FieldCorrection                   field_correction; // x^{n+1} = x* + dt M_L^-1 C dlambda
   };
 } // namespace dlmfd

@@ -72,12 +72,21 @@ namespace dlmfd
 
     /// A distributed vector with this rank's entries of the replicated @p src.
     void restrict_to_owned(const Vector<double> &src, TrilinosWrappers::MPI::Vector &dst) const;
+    /// The replicated vector of the distributed @p src, on every rank: one
+    /// MPI_Allgatherv of the values, in the layout planned by reinit()
+    /// (deal.II's conversion plans an Epetra import with a replicated map
+    /// per call: 23 ms at 91200 DoFs on 2 ranks).
+    void gather(const TrilinosWrappers::MPI::Vector &src, Vector<double> &dst) const;
 
   private:
     MPI_Comm                             comm = MPI_COMM_SELF;
     IndexSet                             owned;
     std::vector<types::global_dof_index> owned_indices;
     std::vector<unsigned int>            particle_owner;
+    // gather(): the owned DoFs of all ranks, rank after rank, and where each rank's start
+    std::vector<types::global_dof_index> all_owned_indices;
+    std::vector<int>                     owned_counts, owned_offsets;
+    mutable std::vector<double>          gather_buffer;
     TrilinosWrappers::SparseMatrix       A;
     Vector<double>                       diagonal_values;
   };

@@ -35,6 +35,7 @@
 
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/coupling/coupling_operator.h>
+#include <dlmfd/coupling/field_correction.h>
 #include <dlmfd/coupling/multiplier_constraint.h>
 #include <dlmfd/coupling/oscillation_monitor.h>
 #include <dlmfd/core/discretisation.h>
@@ -167,5 +168,6 @@ namespace dlmfd
     double         dt;
 
     mutable TrilinosWrappers::MPI::Vector force, owned_scratch, ghosted_scratch, T_f, chi;
+    std::unique_ptr<FieldCorrection>      fluid_mass_inverse; // M_L^-1 C w for apply_fluid_mass_schur()
   };
 } // namespace dlmfd
