@@ -91,8 +91,7 @@ namespace dlmfd
     // C (condensed) as a matrix with the fluid rows it has entries in: each
     // rank adds the entries of its points, some of them in rows another
     // rank owns. Only the rows with entries: a matrix over all fluid rows
-    // made the assembly cost grow with the mesh, not with the particles
-    // (and not fall on more ranks).
+    // made the assembly cost grow with the mesh, not with the particles.
     const auto    &entries     = C.condensed_entries(); // sorted by row, then column
     const IndexSet fluid_owned = field.dof_handler->locally_owned_dofs();
     const IndexSet rows        = rows_with_entries(entries, fluid_owned, comm);

@@ -9,11 +9,12 @@
 //
 // Why a class. AffineConstraints::distribute() on a distributed vector
 // builds a ghosted copy of the whole vector per call, and an assignment
-// between the owned and the ghosted layouts plans its exchange per call: on
-// 2 ranks that was 70 ms per correction of the 1M-DoF velocity of
-// bench/particle_scaling, against 3 ms on one. Here both exchanges (the
-// masters of this rank's periodic copies, and owned -> ghosted) are planned
-// once per field, and the copies are set from a list made once.
+// between the owned and the ghosted layouts plans its exchange per call;
+// on several ranks both cost far more than the correction itself
+// (doc/benchmarks.md, the profile of the many-particle case). Here both
+// exchanges (the masters of this rank's periodic copies, and owned ->
+// ghosted) are planned once per field, and the copies are set from a list
+// made once.
 #pragma once
 
 #include <dlmfd/coupling/coupling_operator.h>

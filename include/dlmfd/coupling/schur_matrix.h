@@ -74,8 +74,8 @@ namespace dlmfd
     void restrict_to_owned(const Vector<double> &src, TrilinosWrappers::MPI::Vector &dst) const;
     /// The replicated vector of the distributed @p src, on every rank: one
     /// MPI_Allgatherv of the values, in the layout planned by reinit()
-    /// (deal.II's conversion plans an Epetra import with a replicated map
-    /// per call: 23 ms at 91200 DoFs on 2 ranks).
+    /// (deal.II's conversion to a replicated vector plans an Epetra import
+    /// with a replicated map per call).
     void gather(const TrilinosWrappers::MPI::Vector &src, Vector<double> &dst) const;
 
   private:
