@@ -39,10 +39,7 @@ namespace dlmfd
       schur_matrix.reinit(*C, multiplier_support, field, comm);
     }
     const ProfileScope factorise(name + ": factorise A");
-    // overlap 1: each rank's block takes the rows one coupling away, so that
-    // particles that share fluid nodes with a particle of another rank are
-    // not cut apart (the iterations this saves: doc/method.md)
-    local_inverse.initialize(schur_matrix.matrix(), TrilinosWrappers::PreconditionBlockwiseDirect::AdditionalData(1));
+    schur_matrix.factorise(name);
   }
 
   void MultiplierConstraint::add_old_multiplier_force(TrilinosWrappers::MPI::Vector &f) const
@@ -71,7 +68,7 @@ namespace dlmfd
       Av *= dt;
     });
     const auto precondition = multiplier_operator(owned, comm, [this, dt](VectorType &z, const VectorType &r) {
-      local_inverse.vmult(z, r);
+      schur_matrix.solve(z, r);
       z /= dt;
     });
     return uzawa_cg(schur, precondition, x, b, target, max_iterations,
@@ -126,14 +123,13 @@ namespace dlmfd
         }
     }
 
-    // A^-1 R x from the first guess A_loc^-1 R x (exact on one rank, and
-    // for the particles whose points share no fluid node with a particle
-    // of another rank)
+    // A^-1 R x from the first guess A_rank^-1 R x (exact: A is block
+    // diagonal by rank; the Uzawa CG checks the residual)
     auto solve_response = [&](const Vector<double> &x, VectorType &y, const double response_target) {
       VectorType Rx(owned, comm);
       y.reinit(owned, comm);
       R.apply(x, Rx);
-      local_inverse.vmult(y, Rx);
+      schur_matrix.solve(y, Rx);
       y /= dt;
       iterations += solve(Rx, response_target < 0 ? response_tolerance() * Rx.l2_norm() : response_target, dt, time, y);
     };

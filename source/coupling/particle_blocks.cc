@@ -1,35 +1,42 @@
 #include <dlmfd/coupling/particle_blocks.h>
 
-#include <Epetra_CrsMatrix.h>
+#include <algorithm>
 
 namespace dlmfd
 {
   void ParticleBlocks::update(const SchurMatrix &A, const MultiplierSupport &support)
   {
-    // A with the entries between different particles set to zero (the
-    // sparsity stays: it is A's)
-    block_diagonal.copy_from(A.matrix());
-    const Epetra_CrsMatrix &M = A.matrix().trilinos_matrix();
-    for (int row = 0; row < M.NumMyRows(); ++row)
+    // A's block of this rank with the entries between different particles
+    // set to zero (the sparsity stays: it is A's)
+    const SparseMatrix<double> &local = A.local_matrix();
+    const auto                 &dofs  = A.owned_list();
+    block_diagonal.clear();
+    pattern.copy_from(local.get_sparsity_pattern());
+    block_diagonal.reinit(pattern);
+    block_diagonal.copy_from(local);
+    for (unsigned int i = 0; i < block_diagonal.m(); ++i)
       {
-        int     n_entries;
-        double *values;
-        int    *columns;
-        M.ExtractMyRowView(row, n_entries, values, columns);
-        const auto         i = M.RowMap().GID(row);
-        const unsigned int p = support.particle_of_dof(i);
-        for (int k = 0; k < n_entries; ++k)
-          if (const auto j = M.ColMap().GID(columns[k]); support.particle_of_dof(j) != p)
-            block_diagonal.set(i, j, 0.);
+        const unsigned int p = support.particle_of_dof(dofs[i]);
+        for (auto entry = block_diagonal.begin(i); entry != block_diagonal.end(i); ++entry)
+          if (support.particle_of_dof(dofs[entry->column()]) != p)
+            entry->value() = 0.;
       }
-    block_diagonal.compress(VectorOperation::insert);
-    inverse.initialize(block_diagonal);
+    if (block_diagonal.m() > 0)
+      inverse.factorize(block_diagonal);
+    work.reinit(block_diagonal.m());
   }
 
   void ParticleBlocks::apply_inverse(const TrilinosWrappers::MPI::Vector &r, TrilinosWrappers::MPI::Vector &z,
                                      const double dt) const
   {
-    inverse.vmult(z, r);
-    z /= dt;
+    AssertDimension(r.locally_owned_size(), work.size());
+    AssertDimension(z.locally_owned_size(), work.size());
+    if (work.size() == 0)
+      return;
+    const double *values = r.trilinos_vector()[0];
+    std::copy(values, values + work.size(), work.begin());
+    inverse.solve(work);
+    work /= dt;
+    std::copy(work.begin(), work.end(), z.trilinos_vector()[0]);
   }
 } // namespace dlmfd

@@ -1,52 +1,107 @@
 #include <dlmfd/core/input_error.h>
 #include <dlmfd/coupling/schur_matrix.h>
 
-#include <Epetra_CrsMatrix.h>
-#include <Epetra_Vector.h>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
 #include <deal.II/base/mpi.h>
-#include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 namespace dlmfd
 {
   namespace
   {
-    /// The fluid rows this rank owns that have coupling entries on any
-    /// rank: its own rows among @p entries, and those in which other ranks
-    /// have entries (each rank sends those rows to their owner).
-    IndexSet rows_with_entries(const std::vector<CouplingOperator::Entry> &entries, const IndexSet &fluid_owned,
-                               const MPI_Comm comm)
+    using Entry = CouplingOperator::Entry;
+
+    /// Entries travel between ranks as (row, column, value) triples of
+    /// doubles (DoF indices are below 2^53: exact).
+    void pack(std::vector<double> &buffer, const Entry &e)
     {
-      IndexSet                                                  rows(fluid_owned.size());
-      const std::vector<IndexSet>                               owned_by = Utilities::MPI::all_gather(comm, fluid_owned);
-      std::map<unsigned int, std::vector<types::global_dof_index>> elsewhere;
-      unsigned int                                              owner = 0;
-      for (unsigned int k = 0; k < entries.size(); ++k)
+      buffer.push_back(static_cast<double>(e.fluid_dof));
+      buffer.push_back(static_cast<double>(e.multiplier_dof));
+      buffer.push_back(e.value);
+    }
+
+    /// Sends each rank's @p outgoing entries, appends what arrives to @p entries (in the order of the senders).
+    void exchange(std::map<unsigned int, std::vector<double>> &outgoing, std::vector<Entry> &entries, const MPI_Comm comm)
+    {
+      for (const auto &[from, buffer] : Utilities::MPI::some_to_some(comm, outgoing))
+        for (unsigned int k = 0; k + 2 < buffer.size(); k += 3)
+          entries.push_back({static_cast<types::global_dof_index>(buffer[k]),
+                             static_cast<types::global_dof_index>(buffer[k + 1]), buffer[k + 2]});
+      outgoing.clear();
+    }
+
+    /// Which rank owns a fluid DoF: the owned ranges of the fluid DoFs are
+    /// contiguous (p4est numbering), one per rank.
+    class FluidRowOwners
+    {
+    public:
+      FluidRowOwners(const IndexSet &owned, const MPI_Comm comm)
+      {
+        AssertThrow(owned.is_contiguous(), ExcMessage("coupling: the fluid DoFs of a rank are not one contiguous range"));
+        const types::global_dof_index first = owned.n_elements() > 0 ? owned.nth_index_in_set(0) : 0;
+        const auto firsts = Utilities::MPI::all_gather(comm, first);
+        const auto sizes  = Utilities::MPI::all_gather(comm, owned.n_elements());
+        for (unsigned int r = 0; r < firsts.size(); ++r)
+          if (sizes[r] > 0)
+            ranges.push_back({firsts[r], firsts[r] + sizes[r], r});
+        std::sort(ranges.begin(), ranges.end(), [](const auto &a, const auto &b) { return a.begin < b.begin; });
+      }
+
+      unsigned int operator()(const types::global_dof_index row) const
+      {
+        const auto next = std::upper_bound(ranges.begin(), ranges.end(), row,
+                                           [](const types::global_dof_index i, const auto &r) { return i < r.begin; });
+        AssertThrow(next != ranges.begin() && row < std::prev(next)->end,
+                    ExcMessage("coupling: a fluid row that no rank owns"));
+        return std::prev(next)->rank;
+      }
+
+    private:
+      struct Range
+      {
+        types::global_dof_index begin, end;
+        unsigned int            rank;
+      };
+      std::vector<Range> ranges;
+    };
+
+    /// Calls action(begin, end) for each run of @p entries with one fluid row.
+    template <typename Action>
+    void for_each_row(const std::vector<Entry> &entries, const Action &action)
+    {
+      for (unsigned int begin = 0; begin < entries.size();)
         {
-          const auto row = entries[k].fluid_dof;
-          if (k > 0 && entries[k - 1].fluid_dof == row)
-            continue;
-          if (fluid_owned.is_element(row))
-            rows.add_index(row);
-          else
-            {
-              // the entries are sorted by row: the owner changes rarely
-              if (!owned_by[owner].is_element(row))
-                for (owner = 0; owner < owned_by.size() && !owned_by[owner].is_element(row); ++owner)
-                  ;
-              AssertThrow(owner < owned_by.size(), ExcMessage("coupling: a fluid row that no rank owns"));
-              elsewhere[owner].push_back(row);
-            }
+          unsigned int end = begin + 1;
+          while (end < entries.size() && entries[end].fluid_dof == entries[begin].fluid_dof)
+            ++end;
+          action(begin, end);
+          begin = end;
         }
-      for (const auto &[rank, received] : Utilities::MPI::some_to_some(comm, elsewhere))
-        for (const auto row : received)
-          rows.add_index(row);
-      rows.compress();
-      return rows;
+    }
+
+    /// The connected components of the particles under @p pairs: for each
+    /// particle the smallest particle of its component.
+    std::vector<unsigned int> particle_clusters(const unsigned int n_particles, const std::vector<unsigned int> &pairs)
+    {
+      std::vector<unsigned int> root(n_particles);
+      for (unsigned int p = 0; p < n_particles; ++p)
+        root[p] = p;
+      const auto find = [&](unsigned int p) {
+        while (root[p] != p)
+          p = root[p] = root[root[p]];
+        return p;
+      };
+      for (unsigned int k = 0; k + 1 < pairs.size(); k += 2)
+        {
+          const unsigned int a = find(pairs[k]), b = find(pairs[k + 1]);
+          root[std::max(a, b)] = std::min(a, b);
+        }
+      for (unsigned int p = 0; p < n_particles; ++p)
+        root[p] = find(p);
+      return root;
     }
   } // namespace
 
@@ -58,23 +113,103 @@ namespace dlmfd
     const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
     const unsigned int n     = support.n_dofs();
 
-    // the owner of each particle: the most coupling points, the lowest rank on a tie
-    const auto                &count = C.local_points_per_particle();
-    std::vector<unsigned long> key(count.size());
-    for (unsigned int p = 0; p < count.size(); ++p)
-      key[p] = static_cast<unsigned long>(count[p]) * ranks + (ranks - 1 - rank);
+    // 1. the complete fluid rows on their owners, scaled by M_L^-1/2
+    const IndexSet      &fluid_owned = field.dof_handler->locally_owned_dofs();
+    const FluidRowOwners row_owner(fluid_owned, comm);
+    std::vector<Entry>   rows;
+    {
+      std::map<unsigned int, std::vector<double>> outgoing;
+      for (const auto &e : C.condensed_entries())
+        if (fluid_owned.is_element(e.fluid_dof))
+          rows.push_back(e);
+        else
+          pack(outgoing[row_owner(e.fluid_dof)], e);
+      exchange(outgoing, rows, comm);
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const Entry &a, const Entry &b) {
+      return a.fluid_dof < b.fluid_dof || (a.fluid_dof == b.fluid_dof && a.multiplier_dof < b.multiplier_dof);
+    });
+    {
+      std::vector<Entry> merged;
+      for (const auto &e : rows)
+        if (!merged.empty() && merged.back().fluid_dof == e.fluid_dof && merged.back().multiplier_dof == e.multiplier_dof)
+          merged.back().value += e.value;
+        else
+          merged.push_back(e);
+      rows.swap(merged);
+    }
+    const types::global_dof_index first_owned_row = fluid_owned.n_elements() > 0 ? fluid_owned.nth_index_in_set(0) : 0;
+    const double                 *inverse_mass    = field.inverse_lumped_mass->trilinos_vector()[0];
+    for (auto &e : rows)
+      e.value *= std::sqrt(inverse_mass[e.fluid_dof - first_owned_row]);
+
+    // 2. the clusters: the pairs of particles that share a row, from every rank
+    const auto        &count       = C.local_points_per_particle();
+    const unsigned int n_particles = count.size();
+    std::vector<unsigned int> pairs, in_row;
+    for_each_row(rows, [&](const unsigned int begin, const unsigned int end) {
+      in_row.clear();
+      for (unsigned int k = begin; k < end; ++k)
+        in_row.push_back(support.particle_of_dof(rows[k].multiplier_dof));
+      std::sort(in_row.begin(), in_row.end());
+      in_row.erase(std::unique(in_row.begin(), in_row.end()), in_row.end());
+      for (unsigned int a = 0; a < in_row.size(); ++a)
+        for (unsigned int b = a + 1; b < in_row.size(); ++b)
+          {
+            pairs.push_back(in_row[a]);
+            pairs.push_back(in_row[b]);
+          }
+    });
+    std::vector<unsigned int> all_pairs;
+    for (const auto &of_rank : Utilities::MPI::all_gather(comm, pairs))
+      all_pairs.insert(all_pairs.end(), of_rank.begin(), of_rank.end());
+    const std::vector<unsigned int> cluster = particle_clusters(n_particles, all_pairs);
+
+    // the owner of a cluster: the most coupling points, the lowest rank on a tie
+    std::vector<unsigned long> key(n_particles, 0);
+    for (unsigned int p = 0; p < n_particles; ++p)
+      key[cluster[p]] += count[p];
+    for (auto &k : key)
+      k = k * ranks + (ranks - 1 - rank);
     Utilities::MPI::max(key, comm, key);
-    particle_owner.resize(count.size());
-    for (unsigned int p = 0; p < count.size(); ++p)
-      particle_owner[p] = ranks - 1 - key[p] % ranks;
+    particle_owner.resize(n_particles);
+    std::vector<unsigned int> cluster_size(n_particles, 0);
+    for (unsigned int p = 0; p < n_particles; ++p)
+      {
+        particle_owner[p] = ranks - 1 - key[cluster[p]] % ranks;
+        ++cluster_size[cluster[p]];
+      }
+    n_clusters = std::count_if(cluster_size.begin(), cluster_size.end(), [](const unsigned int s) { return s > 0; });
+    largest    = n_particles > 0 ? *std::max_element(cluster_size.begin(), cluster_size.end()) : 0;
+
+    // 3. each row to the owner of its cluster
+    std::vector<Entry> local_rows;
+    {
+      std::map<unsigned int, std::vector<double>> outgoing;
+      for_each_row(rows, [&](const unsigned int begin, const unsigned int end) {
+        const unsigned int owner = particle_owner[support.particle_of_dof(rows[begin].multiplier_dof)];
+        for (unsigned int k = begin; k < end; ++k)
+          if (owner == rank)
+            local_rows.push_back(rows[k]);
+          else
+            pack(outgoing[owner], rows[k]);
+      });
+      exchange(outgoing, local_rows, comm);
+    }
+
+    // the DoFs of this rank, and where gather() puts each rank's values
     owned = IndexSet(n);
+    std::vector<int> local_of(n, -1);
+    owned_indices.clear();
     for (types::global_dof_index j = 0; j < n; ++j)
       if (particle_owner[support.particle_of_dof(j)] == rank)
-        owned.add_index(j);
+        {
+          local_of[j] = owned_indices.size();
+          owned_indices.push_back(j);
+        }
+    owned.add_indices(owned_indices.begin(), owned_indices.end());
     owned.compress();
-    owned.fill_index_vector(owned_indices);
     {
-      // where gather() puts each rank's values
       const int local = static_cast<int>(owned_indices.size());
       owned_counts.resize(ranks);
       MPI_Allgather(&local, 1, MPI_INT, owned_counts.data(), 1, MPI_INT, comm);
@@ -82,66 +217,90 @@ namespace dlmfd
       for (unsigned int r = 0; r < ranks; ++r)
         owned_offsets[r + 1] = owned_offsets[r] + owned_counts[r];
       all_owned_indices.resize(owned_offsets[ranks]);
-      MPI_Allgatherv(owned_indices.data(), local, DEAL_II_DOF_INDEX_MPI_TYPE,
-                     all_owned_indices.data(), owned_counts.data(), owned_offsets.data(),
-                     DEAL_II_DOF_INDEX_MPI_TYPE, comm);
+      MPI_Allgatherv(owned_indices.data(), local, DEAL_II_DOF_INDEX_MPI_TYPE, all_owned_indices.data(),
+                     owned_counts.data(), owned_offsets.data(), DEAL_II_DOF_INDEX_MPI_TYPE, comm);
       gather_buffer.resize(owned_offsets[ranks]);
     }
 
-    // C (condensed) as a matrix with the fluid rows it has entries in: each
-    // rank adds the entries of its points, some of them in rows another
-    // rank owns. Only the rows with entries: a matrix over all fluid rows
-    // made the assembly cost grow with the mesh, not with the particles.
-    const auto    &entries     = C.condensed_entries(); // sorted by row, then column
-    const IndexSet fluid_owned = field.dof_handler->locally_owned_dofs();
-    const IndexSet rows        = rows_with_entries(entries, fluid_owned, comm);
-    TrilinosWrappers::SparsityPattern    pattern(rows, owned, comm);
-    std::vector<types::global_dof_index> columns;
-    std::vector<double>                  values;
-    auto for_each_row = [&](const auto &action) {
-      for (unsigned int k = 0; k < entries.size();)
+    // 4. this rank's block, A_ij = sum_r c_ri c_rj over the (scaled) rows r
+    // it holds, row i of A at a time (Gustavson): the rows r that column i
+    // of C has entries in, then their entries j
+    const unsigned int        n_local = owned_indices.size();
+    std::vector<unsigned int> entry_column(local_rows.size()), row_of_entry(local_rows.size());
+    std::vector<unsigned int> row_begin;
+    for_each_row(local_rows, [&](const unsigned int begin, const unsigned int end) {
+      for (unsigned int k = begin; k < end; ++k)
         {
-          const auto row = entries[k].fluid_dof;
-          columns.clear();
-          values.clear();
-          for (; k < entries.size() && entries[k].fluid_dof == row; ++k)
-            {
-              columns.push_back(entries[k].multiplier_dof);
-              values.push_back(entries[k].value);
-            }
-          action(row);
+          AssertThrow(local_of[local_rows[k].multiplier_dof] >= 0,
+                      ExcMessage("coupling: a fluid row reached a rank that does not own all its multiplier DoFs"));
+          entry_column[k] = local_of[local_rows[k].multiplier_dof];
+          row_of_entry[k] = row_begin.size();
         }
-    };
-    for_each_row([&](const types::global_dof_index row) {
-      pattern.add_entries(row, columns.begin(), columns.end(), true);
+      row_begin.push_back(begin);
     });
+    row_begin.push_back(local_rows.size());
+    std::vector<unsigned int> column_begin(n_local + 1, 0), column_entries(local_rows.size());
+    for (const unsigned int j : entry_column)
+      ++column_begin[j + 1];
+    for (unsigned int j = 0; j < n_local; ++j)
+      column_begin[j + 1] += column_begin[j];
+    {
+      std::vector<unsigned int> next(column_begin.begin(), column_begin.end() - 1);
+      for (unsigned int k = 0; k < local_rows.size(); ++k)
+        column_entries[next[entry_column[k]]++] = k;
+    }
+    using size_type = SparseMatrix<double>::size_type;
+    std::vector<std::vector<size_type>> A_columns(n_local);
+    std::vector<std::vector<double>>    A_values(n_local);
+    std::vector<double>                 sum(n_local, 0.);
+    std::vector<int>                    touched_by(n_local, -1);
+    std::vector<unsigned int>           row_lengths(n_local);
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        auto &columns = A_columns[i];
+        for (unsigned int c = column_begin[i]; c < column_begin[i + 1]; ++c)
+          {
+            const unsigned int k_i = column_entries[c], r = row_of_entry[k_i];
+            for (unsigned int k_j = row_begin[r]; k_j < row_begin[r + 1]; ++k_j)
+              {
+                const unsigned int j = entry_column[k_j];
+                if (touched_by[j] != static_cast<int>(i))
+                  {
+                    touched_by[j] = i;
+                    sum[j]        = 0.;
+                    columns.push_back(j);
+                  }
+                sum[j] += local_rows[k_i].value * local_rows[k_j].value;
+              }
+          }
+        std::sort(columns.begin(), columns.end());
+        for (const auto j : columns)
+          A_values[i].push_back(sum[j]);
+        row_lengths[i] = std::max<unsigned int>(columns.size(), 1);
+      }
+    A.clear();
+    pattern.reinit(n_local, n_local, row_lengths);
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        pattern.add(i, i); // deal.II keeps the diagonal of a square pattern first
+        pattern.add_entries(i, A_columns[i].begin(), A_columns[i].end(), true);
+      }
     pattern.compress();
-    TrilinosWrappers::SparseMatrix coupling(pattern);
-    for_each_row([&](const types::global_dof_index row) {
-      coupling.add(row, columns.size(), columns.data(), values.data(), false, true);
-    });
-    coupling.compress(VectorOperation::add);
-
-    // A = C^T diag(M_L^-1) C (M_L^-1 = 0 on constrained rows: they carry no
-    // entries anyway) as (M_L^-1/2 C)^T (M_L^-1/2 C): Tmmult's own scaling
-    // vector assumes a contiguous row range, and these rows are not one.
-    // The rows are scaled in place in the Epetra matrix (deal.II gives it
-    // only as const; its structure does not change).
-    auto         &epetra_coupling = const_cast<Epetra_CrsMatrix &>(coupling.trilinos_matrix());
-    Epetra_Vector root(epetra_coupling.RowMap());
-    for (int l = 0; l < root.MyLength(); ++l)
-      root[l] = std::sqrt((*field.inverse_lumped_mass)(epetra_coupling.RowMap().GID(l)));
-    AssertThrow(epetra_coupling.LeftScale(root) == 0, ExcMessage("scaling the coupling matrix failed"));
-    coupling.Tmmult(A, coupling);
+    A.reinit(pattern);
+    for (unsigned int i = 0; i < n_local; ++i)
+      if (!A_columns[i].empty())
+        A.set(i, A_columns[i].size(), A_columns[i].data(), A_values[i].data(), false);
+    work_in.reinit(n_local);
+    work_out.reinit(n_local);
 
     // the diagonal, and a DoF the constraint cannot reach (collectively:
     // every rank stops with the same line)
     TrilinosWrappers::MPI::Vector d(owned, comm);
     double                       *d_values = d.trilinos_vector()[0];
     long                          empty    = -1;
-    for (unsigned int l = 0; l < owned_indices.size(); ++l)
+    for (unsigned int l = 0; l < n_local; ++l)
       {
-        d_values[l] = A.diag_element(owned_indices[l]);
+        d_values[l] = A.diag_element(l);
         if (!(d_values[l] > 0.) && empty < 0)
           empty = owned_indices[l];
       }
@@ -158,9 +317,45 @@ namespace dlmfd
     gather(d, diagonal_values);
   }
 
+  void SchurMatrix::factorise(const std::string &name)
+  {
+    unsigned int failed = 0;
+    if (A.m() > 0)
+      try
+        {
+          inverse.factorize(A);
+        }
+      catch (const std::exception &)
+        {
+          failed = 1;
+        }
+    if (Utilities::MPI::max(failed, comm) > 0)
+      throw RunError("the Schur complement C^T M_L^-1 C of the " + name +
+                     " multiplier is singular (UMFPACK): more multiplier DoFs than fluid nodes they reach");
+  }
+
   void SchurMatrix::vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
   {
-    A.vmult(dst, src);
+    AssertDimension(src.locally_owned_size(), A.m());
+    AssertDimension(dst.locally_owned_size(), A.m());
+    if (A.m() == 0)
+      return;
+    const double *s = src.trilinos_vector()[0];
+    std::copy(s, s + A.m(), work_in.begin());
+    A.vmult(work_out, work_in);
+    std::copy(work_out.begin(), work_out.end(), dst.trilinos_vector()[0]);
+  }
+
+  void SchurMatrix::solve(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
+  {
+    AssertDimension(src.locally_owned_size(), A.m());
+    AssertDimension(dst.locally_owned_size(), A.m());
+    if (A.m() == 0)
+      return;
+    const double *s = src.trilinos_vector()[0];
+    std::copy(s, s + A.m(), work_out.begin());
+    inverse.solve(work_out);
+    std::copy(work_out.begin(), work_out.end(), dst.trilinos_vector()[0]);
   }
 
   void SchurMatrix::gather(const TrilinosWrappers::MPI::Vector &src, Vector<double> &dst) const

@@ -6,8 +6,10 @@
 // |A v - A_mf v| <= 1e-13 |A_mf v| for random v, on both discretisations.
 // The particle blocks (particle_blocks.h) invert A's diagonal blocks: for v
 // on one particle's DoFs, A_bd^-1 A v = v there (1e-9). Every particle's
-// DoFs are on one rank, and the ranks' DoFs partition the multiplier. (The
-// finite differences run on one rank only.)
+// DoFs are on one rank, and the ranks' DoFs partition the multiplier. The
+// particles that share fluid rows form clusters, each on one rank, so that
+// the ranks' factorisations together solve with A exactly: A^-1 A v = v
+// (1e-9), on 2 ranks too. (The finite differences run on one rank only.)
 #include <dlmfd/coupling/particle_blocks.h>
 #include <dlmfd/coupling/particle_coupling.h>
 #include <dlmfd/simulation/discretisation_factory.h>
@@ -111,11 +113,31 @@ int main(int argc, char **argv)
           block_error = std::max(block_error, e / v.linfty_norm());
         }
 
+      // A block diagonal by rank: each rank's factorisation is A^-1, A^-1 A v = v on every DoF
+      double solve_error = 0.;
+      {
+        Vector<double> v(n);
+        for (auto &x : v)
+          x = uniform(random);
+        TrilinosWrappers::MPI::Vector v_owned, Av(A.owned_dofs(), comm), z(A.owned_dofs(), comm);
+        A.restrict_to_owned(v, v_owned);
+        A.vmult(Av, v_owned);
+        A.solve(z, Av);
+        Vector<double> back;
+        A.gather(z, back);
+        back -= v;
+        solve_error = back.linfty_norm() / v.linfty_norm();
+      }
+
       out << discretisation << ": " << coupling.particles().size() << " particles, " << n
-          << " multiplier DoFs, " << A.matrix().n_nonzero_elements() << " entries of A" << std::endl
+          << " multiplier DoFs, " << Utilities::MPI::sum(A.local_matrix().n_nonzero_elements(), comm) << " entries of A" << std::endl
+          << "  clusters of coupled particles: " << A.clusters() << ", the largest of " << A.largest_cluster()
+          << std::endl
           << "  each particle on one rank, the ranks' DoFs a partition: " << dlmfd_tests::yes_no(whole) << std::endl
           << "  assembled = matrix-free to 1e-13: " << dlmfd_tests::yes_no(worst < 1e-13) << std::endl
           << "  block inverse on a particle's own DoFs to 1e-9: " << dlmfd_tests::yes_no(block_error < 1e-9)
+          << std::endl
+          << "  the ranks' factorisations solve with A exactly, to 1e-9: " << dlmfd_tests::yes_no(solve_error < 1e-9)
           << std::endl;
     }
 }

@@ -27,11 +27,12 @@
 //   dlambda = mu_0 - A^-1 R W                          (one Uzawa CG).
 // R^T A^-1 R is the discrete mass of the fluid the particle drags, per dt, so
 // S is regular for every rho_r > 0: neutrally buoyant (K = 0) and light
-// (K < 0) particles included. Each application of S is one Uzawa CG. The
-// Uzawa CGs are preconditioned by the sparse factorisation of each rank's
-// part of A (with one layer of overlap; on one rank A^-1 itself, so that
-// they take one iteration), which also gives the first guess of every
-// response A^-1 R x. The CG on S is preconditioned by its exact 3 x 3
+// (K < 0) particles included. Each application of S is one Uzawa CG. A is
+// block diagonal by rank (schur_matrix.h), so the sparse factorisation of
+// each rank's block is A^-1 itself: it preconditions the Uzawa CGs, which
+// therefore take one iteration on any number of ranks, and gives the exact
+// first guess of every response A^-1 R x (the CG then only checks the
+// residual). The CG on S is preconditioned by its exact 3 x 3
 // blocks R_p^T A_pp^-1 R_p + K_p/dt (particle_blocks.h): A couples two
 // particles only where their multiplier points share a fluid node, so for a
 // particle apart from the others its block is exact.
@@ -157,7 +158,6 @@ namespace dlmfd
     // the Uzawa preconditioner: A restricted to this rank's multiplier DoFs,
     // and one overlap layer, factorised (additive Schwarz over the ranks; on
     // one rank A^-1 itself)
-    TrilinosWrappers::PreconditionBlockwiseDirect local_inverse;
     UzawaResult                       last_result;
     FieldCorrection                   field_correction; // x^{n+1} = x* + dt M_L^-1 C dlambda
   };

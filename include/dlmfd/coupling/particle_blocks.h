@@ -1,8 +1,8 @@
 // The particle blocks of a multiplier's Schur complement A (per unit dt,
 // schur_matrix.h): A_bd = blockdiag(A_pp), each particle's own multiplier
-// DoFs, as a sparse matrix (the entries of A between two particles removed)
-// with a sparse direct factorisation (Trilinos Amesos/KLU through
-// PreconditionBlockwiseDirect; a particle's DoFs are all on one rank, so the
+// DoFs, as a sparse matrix on the rank that owns the particle (A's block
+// with the entries between two particles removed) and its sparse direct
+// factorisation (UMFPACK; a particle's DoFs are all on one rank, so the
 // rank-local factorisation is exact). They give the exact 3 x 3 blocks
 // R_p^T A_pp^-1 R_p of S = R^T A^-1 R + K/dt, the preconditioner of the CG
 // on the particle velocities (multiplier_constraint.h).
@@ -11,9 +11,11 @@
 #include <dlmfd/coupling/schur_matrix.h>
 #include <dlmfd/particles/multiplier_support.h>
 
-#include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
 
 namespace dlmfd
 {
@@ -27,7 +29,9 @@ namespace dlmfd
     void apply_inverse(const TrilinosWrappers::MPI::Vector &r, TrilinosWrappers::MPI::Vector &z, double dt) const;
 
   private:
-    TrilinosWrappers::SparseMatrix                block_diagonal;
-    TrilinosWrappers::PreconditionBlockwiseDirect inverse;
+    SparsityPattern        pattern;
+    SparseMatrix<double>   block_diagonal;
+    SparseDirectUMFPACK    inverse;
+    mutable Vector<double> work;
   };
 } // namespace dlmfd

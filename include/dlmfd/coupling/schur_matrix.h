@@ -2,37 +2,53 @@
 //
 //   A = C^T M_L^-1 C   (per unit dt: the Uzawa operator is dt A),
 //
-// assembled as a sparse matrix over the multiplier DoFs and distributed over
-// the ranks by particle.
+// assembled as a sparse matrix over the multiplier DoFs, distributed over
+// the ranks by cluster of particles, and factorised on each rank.
 //
 // Why assembled. Applied matrix-free, each Uzawa iteration spread a
 // multiplier onto a full-length fluid vector, scaled it, exchanged its
 // ghosts, sampled it back and summed the whole multiplier vector over the
 // ranks: work of the size of the fluid mesh and a reduction of the size of
-// the multiplier per iteration, for every particle count. Assembled, an
-// iteration is a sparse product over the multiplier DoFs alone; between
-// ranks it exchanges only the values of particles whose points share a
-// fluid node with a particle of the other rank, and CG adds two scalar
-// reductions. The matrix is rebuilt when the particles move, from the
-// coupling entries each rank holds (the points in its own cells): C as a
-// Trilinos matrix with fluid rows, A = C^T diag(M_L^-1) C by Trilinos'
-// product (TrilinosWrappers::SparseMatrix::Tmmult).
+// the multiplier per iteration, for every particle count.
 //
-// Exactness. C is the condensed coupling (rows of periodic copies moved to
-// their masters, Dirichlet rows dropped). The matrix-free operator was
+// Partition. A_ij != 0 only where the coupling entries of DoFs i and j
+// share a fluid row. A cluster is a connected set of particles whose entries
+// share fluid rows, directly or through other particles of the set, so A is
+// block diagonal by cluster. All multiplier DoFs of a cluster belong to one
+// rank: the one that holds most of the cluster's coupling points (the lowest
+// such rank on a tie). A is then block diagonal by rank: its product, and
+// the sparse direct solve with it (UMFPACK, SparseDirectUMFPACK), are work
+// on the rank alone, exact, with no communication. (Owned particle by
+// particle, as before, the particles that shared fluid nodes with a particle
+// of another rank coupled the ranks' blocks: the Uzawa solves iterated, 9
+// times per step on 2 ranks at N = 800 in bench/particle_scaling, and each
+// iteration went through Ifpack's overlapping Schwarz machinery.)
+// Per-particle work (the blocks A_pp, R^T lambda, the particle's forces)
+// needs no communication either, and the result does not depend on the
+// partition, to round-off. A cluster that spans the whole suspension (a
+// packed bed) lies on one rank: still exact, but not shared out.
+//
+// Assembly, local. Each rank holds the coupling entries of the points in
+// its own cells (coupling_operator.h), in fluid rows it may not own:
+//   1. the entries of rows owned elsewhere go to the row's owner, which so
+//      has its rows complete; it scales them by M_L^-1/2;
+//   2. the particles that share a row give the clusters (the pairs of
+//      particles gathered on every rank, then connected components);
+//   3. each complete row goes to the owner of its cluster (all entries of a
+//      row belong to one cluster);
+//   4. each rank forms its block of A = (M_L^-1/2 C)^T (M_L^-1/2 C) from the
+//      rows it received, multiplier row by multiplier row (Gustavson's
+//      sparse product), in the local numbering of its DoFs.
+// C is the condensed coupling (rows of periodic copies moved to their
+// masters, Dirichlet rows dropped). The matrix-free operator was
 // C_plain^T D M_L^-1 C_cond with D the distribution of the homogeneous
 // constraints, and C_plain^T D = C_cond^T: the same operator, to round-off
 // (tests/coupling/schur_matrix).
 //
-// Partition. All multiplier DoFs of a particle belong to one rank: the one
-// that holds most of the particle's coupling points (the lowest such rank on
-// a tie). So per-particle work (the blocks A_pp, R^T lambda, the particle's
-// forces) needs no communication, and the result does not depend on which
-// rank does it.
-//
 // A multiplier DoF whose coupling points touch Dirichlet nodes only has an
 // empty row: the constraint cannot act there, and the run stops with a line
-// naming the particle.
+// naming the particle. A singular block (more multiplier DoFs than the fluid
+// rows they reach) stops the run with a line too.
 #pragma once
 
 #include <dlmfd/coupling/coupling_operator.h>
@@ -40,10 +56,13 @@
 #include <dlmfd/particles/multiplier_support.h>
 
 #include <deal.II/base/index_set.h>
-#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
+#include <string>
 #include <vector>
 
 namespace dlmfd
@@ -51,20 +70,29 @@ namespace dlmfd
   class SchurMatrix
   {
   public:
-    /// Partitions the multiplier DoFs and assembles A for the current
-    /// coupling @p C of @p support with @p field.
+    /// Partitions the multiplier DoFs by cluster and assembles this rank's
+    /// block of A for the current coupling @p C of @p support with @p field.
     void reinit(const CouplingOperator &C, const MultiplierSupport &support, const FluidField<2> &field,
                 MPI_Comm comm);
+    /// Factorises this rank's block (after reinit()); @p name names the
+    /// multiplier in the message of a singular block.
+    void factorise(const std::string &name);
 
-    /// dst = A src (distributed vectors on owned_dofs()).
+    /// dst = A src (distributed vectors on owned_dofs()); local work.
     void vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const;
+    /// dst = A^-1 src, exact (the rank's block is all of A on its DoFs); local work.
+    void solve(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const;
 
-    const TrilinosWrappers::SparseMatrix &matrix() const { return A; }
+    /// This rank's block of A, in the order of owned_list().
+    const SparseMatrix<double> &local_matrix() const { return A; }
     /// The multiplier DoFs of this rank, and the same as a list in the local order.
     const IndexSet                             &owned_dofs() const { return owned; }
     const std::vector<types::global_dof_index> &owned_list() const { return owned_indices; }
     /// The rank that works on particle p's multiplier DoFs.
     unsigned int owner(const unsigned int p) const { return particle_owner[p]; }
+    /// How many clusters of coupled particles there are, and the particles of the largest.
+    unsigned int clusters() const { return n_clusters; }
+    unsigned int largest_cluster() const { return largest; }
     MPI_Comm     communicator() const { return comm; }
 
     /// The diagonal of A on every rank.
@@ -83,11 +111,15 @@ namespace dlmfd
     IndexSet                             owned;
     std::vector<types::global_dof_index> owned_indices;
     std::vector<unsigned int>            particle_owner;
+    unsigned int                         n_clusters = 0, largest = 0;
     // gather(): the owned DoFs of all ranks, rank after rank, and where each rank's start
     std::vector<types::global_dof_index> all_owned_indices;
     std::vector<int>                     owned_counts, owned_offsets;
     mutable std::vector<double>          gather_buffer;
-    TrilinosWrappers::SparseMatrix       A;
+    SparsityPattern                      pattern;
+    SparseMatrix<double>                 A;
+    SparseDirectUMFPACK                  inverse;
+    mutable Vector<double>               work_in, work_out;
     Vector<double>                       diagonal_values;
   };
 } // namespace dlmfd
