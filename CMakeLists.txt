@@ -22,6 +22,12 @@ set(DLMFD_DIMENSION 2 CACHE STRING "Spatial dimension of the dlmfd executable")
 
 file(GLOB_RECURSE DLMFD_LIBRARY_SOURCES ${CMAKE_SOURCE_DIR}/source/*/*.cc)
 
+# SuiteSparse's KLU (Debian libsuitesparse-dev, which deal.II itself needs
+# for UMFPACK) factorises the rank-local blocks of the multiplier Schur
+# complements (coupling/local_direct_solver.h).
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+
 # One project library, built once per build type; tests and the executable
 # are thin clients of it.
 if(CMAKE_BUILD_TYPE STREQUAL "DebugRelease")
@@ -34,6 +40,8 @@ foreach(_build ${DLMFD_BUILD_TYPES})
   set(_lib dlmfd_lib_${_b})
   add_library(${_lib} SHARED ${DLMFD_LIBRARY_SOURCES})
   target_include_directories(${_lib} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_include_directories(${_lib} PRIVATE ${KLU_INCLUDE_DIR})
+  target_link_libraries(${_lib} ${KLU_LIBRARY})
   target_compile_definitions(${_lib} PUBLIC DLMFD_DIMENSION=${DLMFD_DIMENSION})
   deal_ii_setup_target(${_lib} ${_build})
 endforeach()

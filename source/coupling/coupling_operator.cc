@@ -1,5 +1,6 @@
 #include <dlmfd/coupling/coupling_operator.h>
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/core/profile.h>
 
 
 #include <algorithm>
@@ -55,6 +56,7 @@ namespace dlmfd
     for (const unsigned int p : points.particle)
       n_particles = std::max(n_particles, p + 1);
     local_points.assign(n_particles, 0);
+    auto locate_scope = std::make_unique<ProfileScope>("coupling: locate the points, entries per point");
     for (unsigned int q = 0; q < points.size(); ++q)
       {
         const double w = points.weight[q];
@@ -94,6 +96,8 @@ namespace dlmfd
               }
           }
       }
+    locate_scope.reset();
+    const ProfileScope merge_scope("coupling: sort and merge the entries");
     plain     = merge_duplicates(per_point);
     condensed = merge_duplicates(std::move(condensed_per_point));
     for (const auto &e : condensed)
@@ -139,6 +143,12 @@ namespace dlmfd
 
   void CouplingOperator::sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
   {
+    sample_on_this_rank(u, s);
+    Utilities::MPI::sum(s, comm, s);
+  }
+
+  void CouplingOperator::sample_on_this_rank(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
+  {
     // called once per Uzawa iteration: the local index of each entry's
     // fluid DoF in u's (ghosted) map is looked up once per map and kept
     const Epetra_BlockMap &map = u.trilinos_vector().Map();
@@ -161,7 +171,6 @@ namespace dlmfd
     s.reinit(multiplier_mass.size());
     for (unsigned int k = 0; k < plain.size(); ++k)
       s(plain[k].multiplier_dof) += plain[k].value * values[(*lids)[k]];
-    Utilities::MPI::sum(s, comm, s);
   }
 
   Vector<double> CouplingOperator::project(

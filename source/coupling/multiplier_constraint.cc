@@ -62,12 +62,12 @@ namespace dlmfd
                                            const double dt, const double time, TrilinosWrappers::MPI::Vector &x) const
   {
     using VectorType = TrilinosWrappers::MPI::Vector;
-    const IndexSet &owned = schur_matrix.owned_dofs();
-    const auto      schur = multiplier_operator(owned, comm, [this, dt](VectorType &Av, const VectorType &v) {
+    const VectorType &layout = schur_matrix.layout();
+    const auto        schur  = multiplier_operator(layout, [this, dt](VectorType &Av, const VectorType &v) {
       schur_matrix.vmult(Av, v);
       Av *= dt;
     });
-    const auto precondition = multiplier_operator(owned, comm, [this, dt](VectorType &z, const VectorType &r) {
+    const auto precondition = multiplier_operator(layout, [this, dt](VectorType &z, const VectorType &r) {
       schur_matrix.solve(z, r);
       z /= dt;
     });
@@ -83,7 +83,7 @@ namespace dlmfd
     using VectorType             = TrilinosWrappers::MPI::Vector;
     const RigidMotions   &R      = *bodies.motions;
     const ParticleBlocks &blocks = *bodies.blocks;
-    const IndexSet       &owned  = schur_matrix.owned_dofs();
+    const VectorType     &layout = schur_matrix.layout();
     const auto           &owned_list = schur_matrix.owned_list();
     const unsigned int    N      = R.n_particles();
     const unsigned int    m      = 3 * N;
@@ -96,7 +96,7 @@ namespace dlmfd
     {
       const ProfileScope scope(name + ": particle blocks of S");
       Vector<double> e(m), local(9 * N);
-      VectorType     Re(owned, comm), z(owned, comm);
+      VectorType     Re(layout), z(layout);
       for (unsigned int k = 0; k < 3; ++k)
         {
           e = 0.;
@@ -126,8 +126,8 @@ namespace dlmfd
     // A^-1 R x from the first guess A_rank^-1 R x (exact: A is block
     // diagonal by rank; the Uzawa CG checks the residual)
     auto solve_response = [&](const Vector<double> &x, VectorType &y, const double response_target) {
-      VectorType Rx(owned, comm);
-      y.reinit(owned, comm);
+      VectorType Rx(layout);
+      y.reinit(layout);
       R.apply(x, Rx);
       schur_matrix.solve(y, Rx);
       y /= dt;
@@ -179,25 +179,38 @@ namespace dlmfd
   UzawaResult MultiplierConstraint::enforce(const Vector<double> &g, const double dt, const double time,
                                             FreeParticles *bodies)
   {
+    using VectorType = TrilinosWrappers::MPI::Vector;
     const ProfileScope scope(name + ": enforce");
-    // residual of the constraint for the current field: r = g - C^T x*
-    Vector<double> r(g.size()), s(g.size());
-    C->sample(*field.new_solution, s);
-    r = g;
-    r -= s;
+    const auto        &owned_list = schur_matrix.owned_list();
+    // residual of the constraint for the current field, on this rank's
+    // DoFs: r = g - C^T x* (C^T x* summed on the owners, not over the whole
+    // multiplier vector)
+    auto           residual_scope = std::make_unique<ProfileScope>(name + ": residual and scale");
+    Vector<double> partial;
+    VectorType     r(schur_matrix.layout()), s(schur_matrix.layout());
+    const auto     residual_of = [&](VectorType &residual) {
+      C->sample_on_this_rank(*field.new_solution, partial);
+      schur_matrix.sum_to_owners(partial, s);
+      double *values = residual.trilinos_vector()[0];
+      for (unsigned int l = 0; l < owned_list.size(); ++l)
+        values[l] = g(owned_list[l]);
+      residual -= s;
+    };
+    residual_of(r);
 
     // scale: the size C^T x would have if x were not constrained
     // (the max over the owned and ghost entries: the ghosts are copies)
     double x_size = 0.;
     field.new_solution->trilinos_vector().NormInf(&x_size);
-    double       scale  = std::max({g.l2_norm(), C->lumped_mass().l2_norm() * x_size, 1e-300});
+    double scale = std::max({g.l2_norm(), C->lumped_mass().l2_norm() * x_size, 1e-300});
     if (bodies)
       {
-        // |R_k V_k| for the velocity V_k the forcing alone would give, per particle and mode
+        // |R_k V_k| for the velocity V_k the forcing alone would give, per
+        // particle and mode (each particle's DoFs on its owner; the max over the ranks)
         const RigidMotions &R = *bodies->motions;
         const unsigned int  N = R.n_particles();
         std::vector<double> RR(3 * N, 0.), RDR(3 * N, 0.);
-        for (unsigned int j = 0; j < g.size(); ++j)
+        for (const auto j : owned_list)
           for (unsigned int k = 0; k < 3; ++k)
             {
               const double w = R.weight(j, k);
@@ -205,25 +218,27 @@ namespace dlmfd
               RDR[3 * R.particle_of_dof()[j] + k] += w * w / (schur_matrix.diagonal()(j) * dt);
             }
         for (unsigned int i = 0; i < 3 * N; ++i)
-          {
-            const double V = std::abs(bodies->rhs(i)) / (RDR[i] + std::abs(bodies->mass_over_dt(i)));
-            scale          = std::max(scale, std::sqrt(RR[i]) * V);
-          }
+          if (RR[i] > 0.)
+            {
+              const double V = std::abs(bodies->rhs(i)) / (RDR[i] + std::abs(bodies->mass_over_dt(i)));
+              scale          = std::max(scale, std::sqrt(RR[i]) * V);
+            }
+        scale = Utilities::MPI::max(scale, comm);
       }
     const double target = tolerance * scale;
+    residual_scope.reset();
 
-    TrilinosWrappers::MPI::Vector r_owned, dlambda_owned(schur_matrix.owned_dofs(), comm);
-    schur_matrix.restrict_to_owned(r, r_owned);
+    VectorType   dlambda_owned(schur_matrix.layout());
     const bool   free = bodies && bodies->motions->n_particles() > 0;
     unsigned int k    = 0;
     {
       const ProfileScope solve_scope(name + ": Uzawa solves");
-      k = solve(r_owned, target, dt, time, dlambda_owned);
+      k = solve(r, target, dt, time, dlambda_owned);
       if (free)
         k += solve_with_bodies(target, dt, time, *bodies, dlambda_owned);
     }
-    const ProfileScope   gather_scope(name + ": gather dlambda, correct, sample the residual");
-    Vector<double>       dlambda;
+    const ProfileScope gather_scope(name + ": gather dlambda, correct, sample the residual");
+    Vector<double>     dlambda;
     schur_matrix.gather(dlambda_owned, dlambda); // on every rank
 
     // x^{n+1} = x* + dt M_L^-1 C dlambda, lambda^{n+1} = lambda^n + dlambda
@@ -234,16 +249,14 @@ namespace dlmfd
         lambda += dlambda;
       }
 
-    // the constraint residual actually reached
-    C->sample(*field.new_solution, s);
-    r = g;
-    if (bodies && bodies->motions->n_particles() > 0)
+    // the constraint residual actually reached, g + R V - C^T x^{n+1}
+    residual_of(r);
+    if (free)
       {
-        Vector<double> RV(g.size());
+        VectorType RV(schur_matrix.layout());
         bodies->motions->apply(bodies->velocity, RV);
         r += RV;
       }
-    r -= s;
     last_result = {k, r.l2_norm() / scale};
     return last_result;
   }

@@ -21,22 +21,17 @@ namespace dlmfd
           if (support.particle_of_dof(dofs[entry->column()]) != p)
             entry->value() = 0.;
       }
-    if (block_diagonal.m() > 0)
-      inverse.factorize(block_diagonal);
-    work.reinit(block_diagonal.m());
+    inverse.factorise(block_diagonal);
   }
 
   void ParticleBlocks::apply_inverse(const TrilinosWrappers::MPI::Vector &r, TrilinosWrappers::MPI::Vector &z,
                                      const double dt) const
   {
-    AssertDimension(r.locally_owned_size(), work.size());
-    AssertDimension(z.locally_owned_size(), work.size());
-    if (work.size() == 0)
+    AssertDimension(r.locally_owned_size(), inverse.size());
+    AssertDimension(z.locally_owned_size(), inverse.size());
+    if (inverse.size() == 0)
       return;
-    const double *values = r.trilinos_vector()[0];
-    std::copy(values, values + work.size(), work.begin());
-    inverse.solve(work);
-    work /= dt;
-    std::copy(work.begin(), work.end(), z.trilinos_vector()[0]);
+    inverse.solve(r.trilinos_vector()[0], z.trilinos_vector()[0]);
+    z /= dt;
   }
 } // namespace dlmfd

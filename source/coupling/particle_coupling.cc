@@ -62,20 +62,27 @@ namespace dlmfd
   {
     const ProfileScope scope("particles: rigid targets, motions and blocks");
     const auto &C = rigid->coupling();
-    // (53): u = U + omega x r, sampled like the fluid velocity
-    rigid_target = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
-      return state[p].rigid_velocity(x)[c];
-    });
-    // torque = -int r x lambda = -sum_j lambda_j int psi_j (e_z x r)_c
-    torque_weights = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
-      const Tensor<1, 2> r = x - state[p].center;
-      return c == 0 ? -r[1] : r[0];
-    });
+    {
+      const ProfileScope targets_scope("particles: rigid targets and torque weights");
+      // (53): u = U + omega x r, sampled like the fluid velocity
+      rigid_target = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
+        return state[p].rigid_velocity(x)[c];
+      });
+      // torque = -int r x lambda = -sum_j lambda_j int psi_j (e_z x r)_c
+      torque_weights = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
+        const Tensor<1, 2> r = x - state[p].center;
+        return c == 0 ? -r[1] : r[0];
+      });
+    }
     if (free_motion())
       {
         // the rigid motions R of the free particles, and the particles' own
         // blocks of the multiplier's Schur complement
-        rigid_motions.reinit(rigid->support(), C.lumped_mass(), torque_weights, state.size(), rigid->schur());
+        {
+          const ProfileScope motions_scope("particles: rigid motions R");
+          rigid_motions.reinit(rigid->support(), C.lumped_mass(), torque_weights, state.size(), rigid->schur());
+        }
+        const ProfileScope blocks_scope("particles: factorise the particle blocks of A");
         rigid_blocks.update(rigid->schur(), rigid->support());
       }
     if (thermal)

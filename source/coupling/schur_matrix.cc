@@ -209,6 +209,7 @@ namespace dlmfd
         }
     owned.add_indices(owned_indices.begin(), owned_indices.end());
     owned.compress();
+    layout_vector.reinit(owned, comm);
     {
       const int local = static_cast<int>(owned_indices.size());
       owned_counts.resize(ranks);
@@ -220,6 +221,37 @@ namespace dlmfd
       MPI_Allgatherv(owned_indices.data(), local, DEAL_II_DOF_INDEX_MPI_TYPE, all_owned_indices.data(),
                      owned_counts.data(), owned_offsets.data(), DEAL_II_DOF_INDEX_MPI_TYPE, comm);
       gather_buffer.resize(owned_offsets[ranks]);
+    }
+
+    // the plan of sum_to_owners(): the DoFs of the points in this rank's
+    // cells that another rank owns
+    {
+      std::vector<char>                                            seen(n, 0);
+      std::map<unsigned int, std::vector<types::global_dof_index>> to_send;
+      for (const auto &e : C.plain_entries())
+        if (!seen[e.multiplier_dof])
+          {
+            seen[e.multiplier_dof] = 1;
+            const unsigned int owner = particle_owner[support.particle_of_dof(e.multiplier_dof)];
+            if (owner != rank)
+              to_send[owner].push_back(e.multiplier_dof);
+          }
+      sent_dofs.assign(to_send.begin(), to_send.end());
+      received_dofs.clear();
+      for (const auto &[from, dofs] : Utilities::MPI::some_to_some(comm, to_send))
+        {
+          std::vector<unsigned int> local(dofs.size());
+          for (unsigned int k = 0; k < dofs.size(); ++k)
+            {
+              AssertThrow(local_of[dofs[k]] >= 0, ExcMessage("coupling: a rank was sent a multiplier DoF it does not own"));
+              local[k] = local_of[dofs[k]];
+            }
+          received_dofs.emplace_back(from, std::move(local));
+        }
+      send_buffers.resize(sent_dofs.size());
+      receive_buffers.resize(received_dofs.size());
+      for (unsigned int r = 0; r < received_dofs.size(); ++r)
+        receive_buffers[r].resize(received_dofs[r].second.size());
     }
 
     // 4. this rank's block, A_ij = sum_r c_ri c_rj over the (scaled) rows r
@@ -295,7 +327,7 @@ namespace dlmfd
 
     // the diagonal, and a DoF the constraint cannot reach (collectively:
     // every rank stops with the same line)
-    TrilinosWrappers::MPI::Vector d(owned, comm);
+    TrilinosWrappers::MPI::Vector d(layout_vector);
     double                       *d_values = d.trilinos_vector()[0];
     long                          empty    = -1;
     for (unsigned int l = 0; l < n_local; ++l)
@@ -323,7 +355,7 @@ namespace dlmfd
     if (A.m() > 0)
       try
         {
-          inverse.factorize(A);
+          inverse.factorise(A);
         }
       catch (const std::exception &)
         {
@@ -331,7 +363,7 @@ namespace dlmfd
         }
     if (Utilities::MPI::max(failed, comm) > 0)
       throw RunError("the Schur complement C^T M_L^-1 C of the " + name +
-                     " multiplier is singular (UMFPACK): more multiplier DoFs than fluid nodes they reach");
+                     " multiplier is singular (KLU): more multiplier DoFs than fluid nodes they reach");
   }
 
   void SchurMatrix::vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
@@ -352,10 +384,7 @@ namespace dlmfd
     AssertDimension(dst.locally_owned_size(), A.m());
     if (A.m() == 0)
       return;
-    const double *s = src.trilinos_vector()[0];
-    std::copy(s, s + A.m(), work_out.begin());
-    inverse.solve(work_out);
-    std::copy(work_out.begin(), work_out.end(), dst.trilinos_vector()[0]);
+    inverse.solve(src.trilinos_vector()[0], dst.trilinos_vector()[0]);
   }
 
   void SchurMatrix::gather(const TrilinosWrappers::MPI::Vector &src, Vector<double> &dst) const
@@ -368,9 +397,35 @@ namespace dlmfd
       dst(all_owned_indices[k]) = gather_buffer[k];
   }
 
+  void SchurMatrix::sum_to_owners(const Vector<double> &partial, TrilinosWrappers::MPI::Vector &dst) const
+  {
+    AssertDimension(dst.locally_owned_size(), owned_indices.size());
+    const int                tag = 7201;
+    std::vector<MPI_Request> requests(sent_dofs.size() + received_dofs.size());
+    for (unsigned int r = 0; r < received_dofs.size(); ++r)
+      MPI_Irecv(receive_buffers[r].data(), receive_buffers[r].size(), MPI_DOUBLE, received_dofs[r].first, tag, comm,
+                &requests[r]);
+    for (unsigned int r = 0; r < sent_dofs.size(); ++r)
+      {
+        send_buffers[r].resize(sent_dofs[r].second.size());
+        for (unsigned int k = 0; k < sent_dofs[r].second.size(); ++k)
+          send_buffers[r][k] = partial(sent_dofs[r].second[k]);
+        MPI_Isend(send_buffers[r].data(), send_buffers[r].size(), MPI_DOUBLE, sent_dofs[r].first, tag, comm,
+                  &requests[received_dofs.size() + r]);
+      }
+    double *values = dst.trilinos_vector()[0];
+    for (unsigned int l = 0; l < owned_indices.size(); ++l)
+      values[l] = partial(owned_indices[l]);
+    MPI_Waitall(requests.size(), requests.data(), MPI_STATUSES_IGNORE);
+    // in the order of the sending ranks: the same sum on every partition of the same ranks
+    for (unsigned int r = 0; r < received_dofs.size(); ++r)
+      for (unsigned int k = 0; k < received_dofs[r].second.size(); ++k)
+        values[received_dofs[r].second[k]] += receive_buffers[r][k];
+  }
+
   void SchurMatrix::restrict_to_owned(const Vector<double> &src, TrilinosWrappers::MPI::Vector &dst) const
   {
-    dst.reinit(owned, comm, true);
+    dst.reinit(layout_vector, true);
     double *values = dst.trilinos_vector()[0];
     for (unsigned int l = 0; l < owned_indices.size(); ++l)
       values[l] = src(owned_indices[l]);

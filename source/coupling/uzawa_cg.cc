@@ -26,20 +26,20 @@ namespace dlmfd
   }
 
   LinearOperator<TrilinosWrappers::MPI::Vector> multiplier_operator(
-    const IndexSet &owned, MPI_Comm comm,
+    const TrilinosWrappers::MPI::Vector &layout,
     std::function<void(TrilinosWrappers::MPI::Vector &, const TrilinosWrappers::MPI::Vector &)> vmult)
   {
     using VectorType = TrilinosWrappers::MPI::Vector;
     LinearOperator<VectorType> op;
     op.vmult     = vmult;
-    op.vmult_add = [vmult, owned, comm](VectorType &dst, const VectorType &src) {
-      VectorType tmp(owned, comm);
+    op.vmult_add = [vmult, &layout](VectorType &dst, const VectorType &src) {
+      VectorType tmp(layout);
       vmult(tmp, src);
       dst += tmp;
     };
     op.Tvmult               = op.vmult; // symmetric
     op.Tvmult_add           = op.vmult_add;
-    op.reinit_range_vector  = [owned, comm](VectorType &v, const bool omit) { v.reinit(owned, comm, omit); };
+    op.reinit_range_vector  = [&layout](VectorType &v, const bool omit) { v.reinit(layout, omit); };
     op.reinit_domain_vector = op.reinit_range_vector;
     return op;
   }

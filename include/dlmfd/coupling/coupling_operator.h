@@ -41,6 +41,9 @@ namespace dlmfd
 
     /// s = C^T u: s_j = sum_q u_h(x_q) psi_j(x_q) w_q (u ghosted), summed over ranks.
     void sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const;
+    /// The same sum over the points in this rank's cells only (no reduction):
+    /// the other ranks' parts are still to be added (SchurMatrix::sum_to_owners).
+    void sample_on_this_rank(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const;
 
     /// m_j = int psi_j (with the coupling rule): the lumped multiplier mass.
     const Vector<double> &lumped_mass() const { return multiplier_mass; }

@@ -40,9 +40,13 @@
 // A is distributed by particle (schur_matrix.h): the Uzawa
 // CGs run on distributed multiplier vectors, the CG on S on the 3N
 // velocities, which every rank holds (R^T x is a sum over each particle's
-// DoFs on its owner, then one reduction of 3N numbers). The multiplier lambda
-// itself stays replicated between the solves: it is gathered once per solve,
-// for the field correction and the diagnostics (SchurMatrix::gather).
+// DoFs on its owner, then one reduction of 3N numbers). The constraint
+// residual g - C^T x is formed on the owners of the multiplier DoFs (each
+// rank samples at the points in its cells and sends the values of DoFs it
+// does not own to their owner, SchurMatrix::sum_to_owners), not by a
+// reduction of the whole multiplier vector. The multiplier lambda itself
+// stays replicated between the solves: it is gathered once per solve, for
+// the field correction and the diagnostics (SchurMatrix::gather).
 #pragma once
 
 #include <dlmfd/core/state_archive.h>

@@ -2,7 +2,7 @@
 // schur_matrix.h): A_bd = blockdiag(A_pp), each particle's own multiplier
 // DoFs, as a sparse matrix on the rank that owns the particle (A's block
 // with the entries between two particles removed) and its sparse direct
-// factorisation (UMFPACK; a particle's DoFs are all on one rank, so the
+// factorisation (KLU, local_direct_solver.h; a particle's DoFs are all on one rank, so the
 // rank-local factorisation is exact). They give the exact 3 x 3 blocks
 // R_p^T A_pp^-1 R_p of S = R^T A^-1 R + K/dt, the preconditioner of the CG
 // on the particle velocities (multiplier_constraint.h).
@@ -11,7 +11,7 @@
 #include <dlmfd/coupling/schur_matrix.h>
 #include <dlmfd/particles/multiplier_support.h>
 
-#include <deal.II/lac/sparse_direct.h>
+#include <dlmfd/coupling/local_direct_solver.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -31,7 +31,6 @@ namespace dlmfd
   private:
     SparsityPattern        pattern;
     SparseMatrix<double>   block_diagonal;
-    SparseDirectUMFPACK    inverse;
-    mutable Vector<double> work;
+    LocalDirectSolver      inverse;
   };
 } // namespace dlmfd

@@ -17,7 +17,7 @@
 // block diagonal by cluster. All multiplier DoFs of a cluster belong to one
 // rank: the one that holds most of the cluster's coupling points (the lowest
 // such rank on a tie). A is then block diagonal by rank: its product, and
-// the sparse direct solve with it (UMFPACK, SparseDirectUMFPACK), are work
+// the sparse direct solve with it (KLU, local_direct_solver.h), are work
 // on the rank alone, exact, with no communication. (Owned particle by
 // particle, as before, the particles that shared fluid nodes with a particle
 // of another rank coupled the ranks' blocks: the Uzawa solves iterated, 9
@@ -52,11 +52,11 @@
 #pragma once
 
 #include <dlmfd/coupling/coupling_operator.h>
+#include <dlmfd/coupling/local_direct_solver.h>
 #include <dlmfd/mesh/fluid_field.h>
 #include <dlmfd/particles/multiplier_support.h>
 
 #include <deal.II/base/index_set.h>
-#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -85,6 +85,9 @@ namespace dlmfd
 
     /// This rank's block of A, in the order of owned_list().
     const SparseMatrix<double> &local_matrix() const { return A; }
+    /// A distributed vector on owned_dofs(), zero: reinit other vectors from
+    /// it (they then share its Epetra map, built once per reinit()).
+    const TrilinosWrappers::MPI::Vector &layout() const { return layout_vector; }
     /// The multiplier DoFs of this rank, and the same as a list in the local order.
     const IndexSet                             &owned_dofs() const { return owned; }
     const std::vector<types::global_dof_index> &owned_list() const { return owned_indices; }
@@ -98,6 +101,12 @@ namespace dlmfd
     /// The diagonal of A on every rank.
     const Vector<double> &diagonal() const { return diagonal_values; }
 
+    /// dst = the sum over the ranks of @p partial (a multiplier vector with
+    /// each rank's part, e.g. CouplingOperator::sample_on_this_rank), on
+    /// this rank's DoFs: each rank sends the values of the DoFs it has
+    /// points of but does not own to their owner, in an exchange planned by
+    /// reinit() (not a reduction of the whole vector). dst like layout().
+    void sum_to_owners(const Vector<double> &partial, TrilinosWrappers::MPI::Vector &dst) const;
     /// A distributed vector with this rank's entries of the replicated @p src.
     void restrict_to_owned(const Vector<double> &src, TrilinosWrappers::MPI::Vector &dst) const;
     /// The replicated vector of the distributed @p src, on every rank: one
@@ -109,6 +118,7 @@ namespace dlmfd
   private:
     MPI_Comm                             comm = MPI_COMM_SELF;
     IndexSet                             owned;
+    TrilinosWrappers::MPI::Vector        layout_vector;
     std::vector<types::global_dof_index> owned_indices;
     std::vector<unsigned int>            particle_owner;
     unsigned int                         n_clusters = 0, largest = 0;
@@ -116,9 +126,14 @@ namespace dlmfd
     std::vector<types::global_dof_index> all_owned_indices;
     std::vector<int>                     owned_counts, owned_offsets;
     mutable std::vector<double>          gather_buffer;
+    // sum_to_owners(): per other rank, the DoFs this rank sends it (global)
+    // and those it receives from it (local indices), in the same order
+    std::vector<std::pair<unsigned int, std::vector<types::global_dof_index>>> sent_dofs;
+    std::vector<std::pair<unsigned int, std::vector<unsigned int>>>            received_dofs;
+    mutable std::vector<std::vector<double>>                                   send_buffers, receive_buffers;
     SparsityPattern                      pattern;
     SparseMatrix<double>                 A;
-    SparseDirectUMFPACK                  inverse;
+    LocalDirectSolver                    inverse;
     mutable Vector<double>               work_in, work_out;
     Vector<double>                       diagonal_values;
   };

@@ -26,9 +26,11 @@ namespace dlmfd
   LinearOperator<Vector<double>> multiplier_operator(unsigned int n,
                                                      std::function<void(Vector<double> &, const Vector<double> &)> vmult);
 
-  /// A LinearOperator on multiplier vectors distributed as @p owned.
+  /// A LinearOperator on multiplier vectors distributed like @p layout
+  /// (its vectors share layout's Epetra map: a map built from a
+  /// non-contiguous IndexSet costs a reduction and a hash table per vector).
   LinearOperator<TrilinosWrappers::MPI::Vector> multiplier_operator(
-    const IndexSet &owned, MPI_Comm comm,
+    const TrilinosWrappers::MPI::Vector &layout,
     std::function<void(TrilinosWrappers::MPI::Vector &, const TrilinosWrappers::MPI::Vector &)> vmult);
 
   /// Solves A x = b by preconditioned CG from the given x until

@@ -1,0 +1,42 @@
+// A sparse direct solver for a symmetric matrix that lives on one rank: the
+// blocks of the multiplier Schur complements (schur_matrix.h,
+// particle_blocks.h), which are block diagonal by rank. SuiteSparse's KLU:
+// its block triangular pre-ordering (BTF) finds the independent blocks of
+// the matrix (clusters of particles, or single particles) and orders each
+// with AMD, and its solves do no iterative refinement.
+// Measured on the 91200-DoF block of bench/particle_scaling (N = 800, one
+// rank): SparseDirectUMFPACK 0.041 s to factorise and about 6 ms per solve
+// (its refinement multiplies by the matrix again); Trilinos' KLU through
+// Ifpack (PreconditionBlockwiseDirect on a serial copy) 0.026 s; KLU called
+// directly: doc/benchmarks.md.
+#pragma once
+
+#include <deal.II/lac/sparse_matrix.h>
+
+#include <memory>
+#include <string>
+
+namespace dlmfd
+{
+  using namespace dealii;
+
+  class LocalDirectSolver
+  {
+  public:
+    LocalDirectSolver();
+    ~LocalDirectSolver();
+    LocalDirectSolver(const LocalDirectSolver &) = delete;
+    LocalDirectSolver &operator=(const LocalDirectSolver &) = delete;
+
+    /// Factorises the symmetric @p A (stored entries of value 0 off the
+    /// diagonal are left out). A singular A: throws std::runtime_error.
+    void factorise(const SparseMatrix<double> &A);
+    /// dst = A^-1 src, size() values each (src == dst allowed).
+    void solve(const double *src, double *dst) const;
+    unsigned int size() const;
+
+  private:
+    struct Klu; // the KLU objects (klu.h stays out of this header)
+    std::unique_ptr<Klu> klu;
+  };
+} // namespace dlmfd
