@@ -3,12 +3,10 @@
 // particle_blocks.h), which are block diagonal by rank. SuiteSparse's KLU:
 // its block triangular pre-ordering (BTF) finds the independent blocks of
 // the matrix (clusters of particles, or single particles) and orders each
-// with AMD, and its solves do no iterative refinement.
-// Measured on the 91200-DoF block of bench/particle_scaling (N = 800, one
-// rank): SparseDirectUMFPACK 0.041 s to factorise and about 6 ms per solve
-// (its refinement multiplies by the matrix again); Trilinos' KLU through
-// Ifpack (PreconditionBlockwiseDirect on a serial copy) 0.026 s; KLU called
-// directly: doc/benchmarks.md.
+// with AMD, and its solves do no iterative refinement (SparseDirectUMFPACK's
+// refinement multiplies by the matrix again; Trilinos' KLU goes through a
+// copy of the matrix and Ifpack's Schwarz layer). The comparison:
+// doc/method.md, "Particles" (factorisation).
 #pragma once
 
 #include <deal.II/lac/sparse_matrix.h>

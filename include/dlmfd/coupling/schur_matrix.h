@@ -19,11 +19,9 @@
 // such rank on a tie). A is then block diagonal by rank: its product, and
 // the sparse direct solve with it (KLU, local_direct_solver.h), are work
 // on the rank alone, exact, with no communication. (Owned particle by
-// particle, as before, the particles that shared fluid nodes with a particle
-// of another rank coupled the ranks' blocks: the Uzawa solves iterated, 9
-// times per step on 2 ranks at N = 800 in bench/particle_scaling, and each
-// iteration went through Ifpack's overlapping Schwarz machinery.)
-// Per-particle work (the blocks A_pp, R^T lambda, the particle's forces)
+// particle, the particles that share fluid nodes with a particle of another
+// rank would couple the ranks' blocks, and the solves would have to iterate
+// between the ranks.) Per-particle work (the blocks A_pp, R^T lambda, the particle's forces)
 // needs no communication either, and the result does not depend on the
 // partition, to round-off. A cluster that spans the whole suspension (a
 // packed bed) lies on one rank: still exact, but not shared out.
