@@ -191,9 +191,7 @@ namespace dlmfd
     const auto     residual_of = [&](VectorType &residual) {
       C->sample_on_this_rank(*field.new_solution, partial);
       schur_matrix.sum_to_owners(partial, s);
-      double *values = residual.trilinos_vector()[0];
-      for (unsigned int l = 0; l < owned_list.size(); ++l)
-        values[l] = g(owned_list[l]);
+      schur_matrix.restrict_to_owned(g, residual);
       residual -= s;
     };
     residual_of(r);
