@@ -329,6 +329,10 @@ namespace dlmfd
                       "Directory for VTU/PVD and CSV files (created if missing).");
     prm.declare_entry("write vtu", "true", Patterns::Bool(),
                       "Write VTU/PVTU files and a PVD series at every output step.");
+    prm.declare_entry("vtu interval", "1", Patterns::Integer(1),
+                      "With write vtu: the VTU files at every this many output steps (and at the "
+                      "last step), the CSV tables at every output step: long runs keep their "
+                      "statistics dense and their field files few.");
     prm.declare_entry("verbose", "true", Patterns::Bool(),
                       "Print one progress line per output step on rank 0.");
     prm.leave_subsection();
@@ -338,6 +342,7 @@ namespace dlmfd
     prm.enter_subsection("output");
     directory = prm.get("output directory");
     write_vtu = prm.get_bool("write vtu");
+    vtu_interval = prm.get_integer("vtu interval");
     verbose   = prm.get_bool("verbose");
     prm.leave_subsection();
   }

@@ -423,18 +423,19 @@ namespace dlmfd
 
   template <int dim>
   void Simulation<dim>::write_output(const unsigned int step, const double time, const double steady_residual,
-                                     RunSummary &summary)
+                                     const bool last, RunSummary &summary)
   {
     TimerOutput::Scope t(timers, "output and diagnostics");
     const auto row = statistics_row(step, time, steady_residual);
     statistics->add_row(row);
     summary.last = row;
-    if (field_output)
+    const bool fields = last || step % (parameters.time.output_interval * parameters.output.vtu_interval) == 0;
+    if (field_output && fields)
       field_output->write(step, time, *flow_solver, *temperature_solver);
     if (coupling)
       {
         write_particle_rows(step, time);
-        if (parameters.output.write_vtu)
+        if (parameters.output.write_vtu && fields)
           coupling->write_meshes(parameters.output.directory, step, time);
       }
     print_progress(step, time);
@@ -506,7 +507,7 @@ namespace dlmfd
         const bool steady = time_parameters.steady_state_tolerance > 0 && residual < time_parameters.steady_state_tolerance;
         const bool last   = steady || step == n_steps;
         if (step % time_parameters.output_interval == 0 || last)
-          write_output(step, time, residual, summary);
+          write_output(step, time, residual, last, summary);
         summary.steps  = step;
         summary.time   = time;
         summary.steady = steady;

@@ -156,6 +156,10 @@ set_tests_properties(cli.parameter_sweep PROPERTIES PROCESSORS 2)
 add_test(NAME cli.isotherm_picture
   COMMAND bash -c "rm -rf iso && $<TARGET_FILE:dlmfd> --set 'particles/particles=' --set 'geometry/cells per unit length=4' --set 'time/end time=0.02' --set 'time/output interval=1' --set 'output/write vtu=true' --set 'output/verbose=false' --set 'output/output directory=iso' ${_dir}/../../prm/sheared_particle.prm && /usr/bin/python3 ${_dir}/../../doc/plot_isotherms.py iso --compare y && /usr/bin/python3 ${_dir}/../../doc/plot_isotherms.py iso --field velocity:0 --compare 'y - 8' && /usr/bin/python3 ${_dir}/../../doc/plot_isotherms.py iso --out iso/isotherms.png && test -s iso/isotherms.png"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# vtu interval: the fields at every third output step and at the last, the tables at every output step
+add_test(NAME cli.vtu_interval
+  COMMAND bash -c "rm -rf vtu_interval && $<TARGET_FILE:dlmfd> --set 'particles/particles=' --set 'geometry/cells per unit length=4' --set 'time/end time=0.1' --set 'time/output interval=2' --set 'output/write vtu=true' --set 'output/vtu interval=3' --set 'time/steady state tolerance=0' --set 'output/verbose=false' --set 'output/output directory=vtu_interval' ${_dir}/../../prm/sheared_particle.prm && test \"$(cd vtu_interval && ls fluid_*.pvtu | tr '\\n' ' ')\" = 'fluid_000000.pvtu fluid_000006.pvtu fluid_000010.pvtu ' && test $(grep -c '<DataSet' vtu_interval/fluid.pvd) = 3 && test $(tail -n +2 vtu_interval/statistics.csv | wc -l) = 5"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the running means of k_d, k_e and the plate gradient that the sheared-suspension plots read
 add_test(NAME cli.running_means COMMAND /usr/bin/python3 ${_dir}/running_means_check.py ${_dir}/../../doc/running_means.py
   ${CMAKE_CURRENT_BINARY_DIR}/running_means)

@@ -186,6 +186,7 @@ namespace dlmfd
   {
     std::string directory = "output";
     bool        write_vtu = true;
+    unsigned int vtu_interval = 1; // in output steps
     bool        verbose   = true; // progress lines on rank 0
 
     static void declare_parameters(ParameterHandler &prm);

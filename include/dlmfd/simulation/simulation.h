@@ -73,7 +73,7 @@ namespace dlmfd
     double steady_residual(unsigned int step, double time);
     /// The new levels become current; the particles move (and the channel shifts).
     void advance(double time);
-    void write_output(unsigned int step, double time, double steady_residual, RunSummary &summary);
+    void write_output(unsigned int step, double time, double steady_residual, bool last, RunSummary &summary);
     void write_checkpoint(unsigned int step, double time);
     /// The wall Nusselt profile and the timing table.
     void finish();
