@@ -2,6 +2,7 @@
 #include <dlmfd/core/input_error.h>
 #include <dlmfd/mesh/constraint_tools.h>
 #include <dlmfd/mesh/field_layout.h>
+#include <dlmfd/core/profile.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/linear_solve.h>
 
@@ -354,7 +355,10 @@ namespace dlmfd
     const auto    &sp   = parameters.solvers;
 
     // (54): the viscous step for u#
-    assemble_viscous_rhs(temperature, time);
+    {
+      const ProfileScope scope("flow: assemble the viscous rhs");
+      assemble_viscous_rhs(temperature, time);
+    }
     if (multiplier_force)
       {
         // as the pressure term: the force as the nodal acceleration
@@ -363,9 +367,12 @@ namespace dlmfd
         pressure_acceleration.scale(inverse_lumped_mass);
         mass.vmult_add(viscous_rhs, pressure_acceleration);
       }
-    u_sharp             = u_current;
-    velocity_iterations = solve_cg(viscous_matrix, u_sharp, viscous_rhs, viscous_preconditioner,
-                                   sp.velocity_tolerance, sp.max_iterations, "viscous step", time);
+    u_sharp = u_current;
+    {
+      const ProfileScope scope("flow: viscous CG");
+      velocity_iterations = solve_cg(viscous_matrix, u_sharp, viscous_rhs, viscous_preconditioner,
+                                     sp.velocity_tolerance, sp.max_iterations, "viscous step", time);
+    }
     constraints_u.distribute(u_sharp);
 
     // (55): B M_L^-1 B^T phi = -B u# / dt, null vectors filtered
@@ -374,9 +381,11 @@ namespace dlmfd
     remove_null_space(rhs_p);
     // scale of B u# / dt before cancellation: entries of B are ~ h^(dim-1)
     const double rhs_scale = u_sharp.l2_norm() * std::pow(mesh.cell_size(), dim - 1) / dt;
-    pressure_iterations    = solve_cg(pressure_poisson, phi, rhs_p, pressure_preconditioner,
-                                   sp.pressure_tolerance, sp.max_iterations, "pressure projection", time,
-                                   rhs_scale);
+    {
+      const ProfileScope scope("flow: pressure CG");
+      pressure_iterations = solve_cg(pressure_poisson, phi, rhs_p, pressure_preconditioner, sp.pressure_tolerance,
+                                     sp.max_iterations, "pressure projection", time, rhs_scale);
+    }
     remove_null_space(phi);
 
     // (56): u* = u# + dt M_L^-1 B^T phi

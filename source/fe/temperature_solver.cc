@@ -3,6 +3,7 @@
 #include <dlmfd/mesh/constraint_tools.h>
 #include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/fe/linear_solve.h>
+#include <dlmfd/core/profile.h>
 #include <dlmfd/fe/temperature_solver.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -151,7 +152,10 @@ namespace dlmfd
   void TemperatureSolver<dim>::solve_step(const FieldLevels<dim> &velocity, const double time,
                                           const TrilinosWrappers::MPI::Vector *multiplier_force)
   {
-    assemble_step(velocity, time);
+    {
+      const ProfileScope scope("temperature: assemble the step");
+      assemble_step(velocity, time);
+    }
     if (multiplier_force)
       {
         // the source as the nodal field M_L^-1 f tested with M, consistent
@@ -260,9 +264,12 @@ namespace dlmfd
         rhs_unconstrained += *force;
       }
     TrilinosWrappers::MPI::Vector &T = T_owned;
-    T          = T_current;
-    iterations = solve_cg(system_matrix, T, rhs, preconditioner, parameters.solvers.temperature_tolerance,
-                          parameters.solvers.max_iterations, "temperature step", time);
+    T = T_current;
+    {
+      const ProfileScope scope("temperature: CG");
+      iterations = solve_cg(system_matrix, T, rhs, preconditioner, parameters.solvers.temperature_tolerance,
+                            parameters.solvers.max_iterations, "temperature step", time);
+    }
     constraints_T.distribute(T);
     T_new = T;
   }
