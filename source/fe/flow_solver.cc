@@ -3,6 +3,7 @@
 #include <dlmfd/mesh/constraint_tools.h>
 #include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/core/profile.h>
+#include <dlmfd/fe/cell_values.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/linear_solve.h>
 
@@ -39,6 +40,7 @@ namespace dlmfd
     DoFTools::extract_locally_relevant_dofs(dof_p, relevant_p);
 
     momentum_source = make_function<dim>(parameters.sources.momentum_source, dim, "sources/momentum source");
+    momentum_source_value = constant_value(parameters.sources.momentum_source, dim);
 
     make_constraints();
     assemble_operators();
@@ -285,7 +287,6 @@ namespace dlmfd
                             update_values | update_gradients | update_quadrature_points |
                               update_JxW_values);
     FEValues<dim>         fe_values_T(temperature.dof_handler->get_fe(), quadrature, update_values);
-    const FEValuesExtractors::Vector velocities(0);
     const unsigned int               n   = fe_u.n_dofs_per_cell();
     const unsigned int               n_q = quadrature.size();
 
@@ -293,8 +294,13 @@ namespace dlmfd
     std::vector<Tensor<2, dim>> grad_u_n(n_q), grad_u_nm1(n_q);
     std::vector<double>         T_n(n_q), T_nm1(n_q);
     std::vector<Vector<double>> f(n_q, Vector<double>(dim));
-    Vector<double>              local_u(n), cell_rhs(n);
+    if (momentum_source_value)
+      for (auto &f_q : f)
+        f_q = *momentum_source_value;
+    Vector<double>              local_u(n), local_u_old(n), local_T(fe_values_T.dofs_per_cell),
+      local_T_old(fe_values_T.dofs_per_cell), cell_rhs(n);
     std::vector<types::global_dof_index> dofs_u(n);
+    const std::vector<unsigned int>      component = shape_components(fe_u);
 
     for (const auto &cell : dof_u.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -303,16 +309,20 @@ namespace dlmfd
           typename DoFHandler<dim>::active_cell_iterator cell_T(&mesh.triangulation(), cell->level(),
                                                                 cell->index(), temperature.dof_handler);
           fe_values_T.reinit(cell_T);
-          fe_values[velocities].get_function_values(u_current, u_n);
-          fe_values[velocities].get_function_values(u_previous, u_nm1);
-          fe_values[velocities].get_function_gradients(u_current, grad_u_n);
-          fe_values[velocities].get_function_gradients(u_previous, grad_u_nm1);
-          fe_values_T.get_function_values(*temperature.current, T_n);
-          fe_values_T.get_function_values(*temperature.previous, T_nm1);
-          momentum_source->vector_value_list(fe_values.get_quadrature_points(), f);
+          cell->get_dof_values(u_current, local_u);
+          cell->get_dof_values(u_previous, local_u_old);
+          cell_T->get_dof_values(*temperature.current, local_T);
+          cell_T->get_dof_values(*temperature.previous, local_T_old);
+          vector_values(fe_values, component, local_u, u_n);
+          vector_values(fe_values, component, local_u_old, u_nm1);
+          vector_gradients(fe_values, component, local_u, grad_u_n);
+          vector_gradients(fe_values, component, local_u_old, grad_u_nm1);
+          scalar_values(fe_values_T, local_T, T_n);
+          scalar_values(fe_values_T, local_T_old, T_nm1);
+          if (!momentum_source_value)
+            momentum_source->vector_value_list(fe_values.get_quadrature_points(), f);
 
           // (M/dt - A/(2Re)) u^n
-          cell->get_dof_values(u_current, local_u);
           for (unsigned int i = 0; i < n; ++i)
             {
               double s = 0;
@@ -328,8 +338,9 @@ namespace dlmfd
               Tensor<1, dim>       rhs   = 1.5 * G_n - 0.5 * G_nm1;
               for (unsigned int d = 0; d < dim; ++d)
                 rhs[d] += f[q][d];
+              // rhs . phi_i: phi_i has the one component component[i]
               for (unsigned int i = 0; i < n; ++i)
-                cell_rhs(i) += rhs * fe_values[velocities].value(i, q) * fe_values.JxW(q);
+                cell_rhs(i) += rhs[component[i]] * fe_values.shape_value(i, q) * fe_values.JxW(q);
             }
           cell->get_dof_indices(dofs_u);
           // the local viscous matrix carries the wall velocities into the rhs

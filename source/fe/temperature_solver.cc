@@ -4,6 +4,7 @@
 #include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/core/profile.h>
+#include <dlmfd/fe/cell_values.h>
 #include <dlmfd/fe/temperature_solver.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -33,6 +34,7 @@ namespace dlmfd
     owned = dof_T.locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(dof_T, relevant);
     heat_source = make_function<dim>(parameters.sources.heat_source, 1, "sources/heat source");
+    heat_source_value = constant_value(parameters.sources.heat_source, 1);
 
     make_constraints();
     assemble_operators();
@@ -193,14 +195,17 @@ namespace dlmfd
                             update_values | update_gradients | update_quadrature_points |
                               update_JxW_values);
     FEValues<dim>         fe_values_u(velocity.dof_handler->get_fe(), quadrature, update_values);
-    const FEValuesExtractors::Vector velocities(0);
     const unsigned int               n   = fe.n_dofs_per_cell();
     const unsigned int               n_q = quadrature.size();
     std::vector<Tensor<1, dim>>      u_n(n_q), u_nm1(n_q), grad_T_n(n_q), grad_T_nm1(n_q);
     std::vector<double>              Q(n_q), T_n_values(n_q), T_nm1_values(n_q);
     const bool conservative = parameters.fe.temperature_convection == FiniteElementParameters::Convection::conservative;
-    Vector<double>                   local_T(n), cell_rhs(n);
+    Vector<double>                   local_T(n), local_T_old(n), local_u(fe_values_u.dofs_per_cell),
+      local_u_old(fe_values_u.dofs_per_cell), cell_rhs(n);
     std::vector<types::global_dof_index> dofs(n);
+    const std::vector<unsigned int>      velocity_component = shape_components(velocity.dof_handler->get_fe());
+    if (heat_source_value)
+      std::fill(Q.begin(), Q.end(), (*heat_source_value)[0]);
 
     for (const auto &cell : dof_T.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -209,18 +214,25 @@ namespace dlmfd
           typename DoFHandler<dim>::active_cell_iterator cell_u(&mesh.triangulation(), cell->level(),
                                                                 cell->index(), velocity.dof_handler);
           fe_values_u.reinit(cell_u);
-          fe_values_u[velocities].get_function_values(*velocity.current, u_n);
-          fe_values_u[velocities].get_function_values(*velocity.previous, u_nm1);
-          fe_values.get_function_gradients(T_current, grad_T_n);
-          fe_values.get_function_gradients(T_previous, grad_T_nm1);
+          cell_u->get_dof_values(*velocity.current, local_u);
+          cell_u->get_dof_values(*velocity.previous, local_u_old);
+          cell->get_dof_values(T_current, local_T);
+          cell->get_dof_values(T_previous, local_T_old);
+          vector_values(fe_values_u, velocity_component, local_u, u_n);
+          vector_values(fe_values_u, velocity_component, local_u_old, u_nm1);
           if (conservative)
             {
-              fe_values.get_function_values(T_current, T_n_values);
-              fe_values.get_function_values(T_previous, T_nm1_values);
+              scalar_values(fe_values, local_T, T_n_values);
+              scalar_values(fe_values, local_T_old, T_nm1_values);
             }
-          heat_source->value_list(fe_values.get_quadrature_points(), Q);
+          else
+            {
+              scalar_gradients(fe_values, local_T, grad_T_n);
+              scalar_gradients(fe_values, local_T_old, grad_T_nm1);
+            }
+          if (!heat_source_value)
+            heat_source->value_list(fe_values.get_quadrature_points(), Q);
 
-          cell->get_dof_values(T_current, local_T);
           for (unsigned int i = 0; i < n; ++i)
             {
               double s = 0;

@@ -8,6 +8,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -44,5 +45,40 @@ namespace dlmfd
                          " " + one_line(s.str()));
       }
     return f;
+  }
+
+  /// The values of @p expression if every one of its @p n_components
+  /// components is a plain number ("0; 0", "1.5e-3"): an assembly loop then
+  /// uses them instead of evaluating the parser at every quadrature point.
+  /// std::nullopt for anything else (a variable, a constant like pi).
+  inline std::optional<dealii::Vector<double>> constant_value(const std::string &expression,
+                                                              const unsigned int n_components)
+  {
+    dealii::Vector<double> values(n_components);
+    std::istringstream     components(expression);
+    std::string            component;
+    unsigned int           c = 0;
+    while (std::getline(components, component, ';'))
+      {
+        const auto first = component.find_first_not_of(" \t");
+        const auto last  = component.find_last_not_of(" \t");
+        if (first == std::string::npos || c == n_components)
+          return std::nullopt;
+        const std::string number = component.substr(first, last - first + 1);
+        std::size_t       used   = 0;
+        try
+          {
+            values[c++] = std::stod(number, &used);
+          }
+        catch (const std::exception &)
+          {
+            return std::nullopt;
+          }
+        if (used != number.size())
+          return std::nullopt;
+      }
+    if (c != n_components)
+      return std::nullopt;
+    return values;
   }
 } // namespace dlmfd

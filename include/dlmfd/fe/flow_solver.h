@@ -12,6 +12,8 @@
 // projected out of its right-hand side and solution.
 #pragma once
 
+#include <optional>
+
 #include <dlmfd/core/discretisation.h>
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/mesh/fluid_field.h>
@@ -152,6 +154,7 @@ namespace dlmfd
     mutable TrilinosWrappers::MPI::Vector u_owned;
 
     std::unique_ptr<FunctionParser<dim>> momentum_source;
+    std::optional<Vector<double>>        momentum_source_value; // if constant (no parser per point)
 
     // Local matrices of the (uniform) mesh's square cell
     FullMatrix<double> local_mass, local_stiffness, local_viscous, local_gradient;

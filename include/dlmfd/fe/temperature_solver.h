@@ -11,6 +11,8 @@
 // the wall Nusselt numbers balance to round-off at a steady state.
 #pragma once
 
+#include <optional>
+
 #include <dlmfd/core/discretisation.h>
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/mesh/field_layout.h>
@@ -138,6 +140,7 @@ namespace dlmfd
     WallDofs wall_dofs;
 
     std::unique_ptr<FunctionParser<dim>> heat_source;
+    std::optional<Vector<double>>        heat_source_value; // if constant (no parser per point)
     std::unique_ptr<CellShift<dim>>      shift;
     unsigned int                         iterations = 0;
   };
