@@ -75,8 +75,15 @@ namespace dlmfd
     const double   dt   = parameters.time.time_step;
     const double   nu   = 1. / parameters.physics.reynolds;
 
+    // M, A and M/dt + nu A/2 couple each velocity component with itself
+    // only (A is the vector Laplacian): half the entries of the full
+    // pattern, and half the memory traffic of every product with them
+    Table<2, DoFTools::Coupling> same_component(dim, dim);
+    for (unsigned int c = 0; c < dim; ++c)
+      for (unsigned int d = 0; d < dim; ++d)
+        same_component[c][d] = c == d ? DoFTools::always : DoFTools::none;
     TrilinosWrappers::SparsityPattern sp_uu(owned_u, owned_u, relevant_u, comm);
-    DoFTools::make_sparsity_pattern(dof_u, sp_uu, constraints_u, false,
+    DoFTools::make_sparsity_pattern(dof_u, same_component, sp_uu, constraints_u, false,
                                     Utilities::MPI::this_mpi_process(comm));
     sp_uu.compress();
     mass.reinit(sp_uu);
