@@ -7,12 +7,15 @@
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
+#include <vector>
 
 namespace dlmfd_tests
 {
@@ -58,6 +61,26 @@ namespace dlmfd_tests
   {
     dealii::ParameterHandler prm;
     return dlmfd::read_parameters(prm, file, overrides);
+  }
+
+  /// The rows of a CSV table a run wrote (statistics.csv, particles.csv),
+  /// each as its values by column name.
+  inline std::vector<std::map<std::string, double>> read_table(const std::string &file)
+  {
+    std::ifstream in(file);
+    std::string   line;
+    std::getline(in, line);
+    const auto                                 header = dealii::Utilities::split_string_list(line, ',');
+    std::vector<std::map<std::string, double>> rows;
+    while (std::getline(in, line))
+      {
+        const auto                    values = dealii::Utilities::split_string_list(line, ',');
+        std::map<std::string, double> row;
+        for (unsigned int c = 0; c < header.size() && c < values.size(); ++c)
+          row[header[c]] = std::stod(values[c]);
+        rows.push_back(std::move(row));
+      }
+    return rows;
   }
 
   /// Path of a file relative to the repository root.

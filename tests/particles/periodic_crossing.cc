@@ -15,27 +15,6 @@
 
 using namespace dlmfd;
 
-namespace
-{
-  /// The columns of particles.csv by name, one row per output step.
-  std::vector<std::map<std::string, double>> read_rows(const std::string &file)
-  {
-    std::ifstream in(file);
-    std::string   line;
-    std::getline(in, line);
-    const auto                                 header = Utilities::split_string_list(line, ',');
-    std::vector<std::map<std::string, double>> rows;
-    while (std::getline(in, line))
-      {
-        const auto                    v = Utilities::split_string_list(line, ',');
-        std::map<std::string, double> row;
-        for (unsigned int c = 0; c < header.size(); ++c)
-          row[header[c]] = std::stod(v[c]);
-        rows.push_back(row);
-      }
-    return rows;
-  }
-} // namespace
 
 int main(int argc, char **argv)
 {
@@ -51,7 +30,7 @@ int main(int argc, char **argv)
       Simulation<2> simulation(p, comm);
       simulation.run();
       MPI_Barrier(comm);
-      runs.push_back(read_rows("run/particles.csv"));
+      runs.push_back(dlmfd_tests::read_table("run/particles.csv"));
       MPI_Barrier(comm);
     }
   const auto &wrapped = runs[0], &unwrapped = runs[1];

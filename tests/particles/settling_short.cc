@@ -31,18 +31,11 @@ int main(int argc, char **argv)
 
       // (53) after every particle step: the constraint residual
       // |C^T u^{n+1} - C^T (U + omega x r)^{n+1}| / scale of each row
-      double        worst = 0;
-      std::ifstream stats("run/statistics.csv");
-      std::string   line;
-      std::getline(stats, line);
-      const auto header = Utilities::split_string_list(line, ',');
-      const auto column = std::find(header.begin(), header.end(), "uzawa_residual_velocity") - header.begin();
-      unsigned int rows = 0;
-      while (std::getline(stats, line))
-        {
-          worst = std::max(worst, std::stod(Utilities::split_string_list(line, ',')[column]));
-          ++rows;
-        }
+      double     worst = 0;
+      const auto table = dlmfd_tests::read_table("run/statistics.csv");
+      for (const auto &row : table)
+        worst = std::max(worst, row.at("uzawa_residual_velocity"));
+      const unsigned int rows = table.size();
       out << multiplier << ": " << s.steps << " steps, " << coupling->rigidity().coupling().n_dofs()
           << " multiplier DoFs" << std::endl;
       out << "  U_y = " << dlmfd_tests::digits(P.velocity[1], 5)

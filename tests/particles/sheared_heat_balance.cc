@@ -9,11 +9,8 @@
 // 2 ranks.
 #include <dlmfd/simulation/simulation.h>
 
-#include <deal.II/base/utilities.h>
-
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include "../tests.h"
 
@@ -35,26 +32,16 @@ int main(int argc, char **argv)
   Simulation<2> simulation(p, comm);
   simulation.run();
 
-  std::ifstream stats("run/statistics.csv");
-  std::string   line;
-  std::getline(stats, line);
-  const auto header = Utilities::split_string_list(line, ',');
-  const auto column = [&](const std::string &name) {
-    return std::find(header.begin(), header.end(), name) - header.begin();
-  };
-  const auto time = column("time"), bottom = column("Nu_bottom"), top = column("Nu_top"),
-             heat = column("heat_content"), k_e = column("k_e"), k_e_contact = column("k_e_contact");
   double worst_balance = 0., contact_difference = 0., first_heat = 0., last_heat = 0., last_top = 0.;
   bool   first = true;
-  while (std::getline(stats, line))
+  for (const auto &row : dlmfd_tests::read_table("run/statistics.csv"))
     {
-      const auto v = Utilities::split_string_list(line, ',');
-      if (std::stod(v[time]) < 8.)
+      if (row.at("time") < 8.)
         continue;
-      const double q_bottom = -std::stod(v[bottom]), q_top = std::stod(v[top]);
+      const double q_bottom = -row.at("Nu_bottom"), q_top = row.at("Nu_top");
       worst_balance      = std::max(worst_balance, std::abs(q_bottom - q_top) / q_top);
-      contact_difference = std::max(contact_difference, std::abs(std::stod(v[k_e_contact]) - std::stod(v[k_e])));
-      last_heat          = std::stod(v[heat]);
+      contact_difference = std::max(contact_difference, std::abs(row.at("k_e_contact") - row.at("k_e")));
+      last_heat          = row.at("heat_content");
       last_top           = q_top;
       if (first)
         first_heat = last_heat;

@@ -33,17 +33,8 @@ int main(int argc, char **argv)
 
   // the smallest gap between two particles and to a plate at the output steps, in radii
   std::map<double, std::vector<std::pair<Point<2>, double>>> rows;
-  std::ifstream                                             table("run/particles.csv");
-  std::string                                               line;
-  std::getline(table, line);
-  const auto header = Utilities::split_string_list(line, ',');
-  auto       column = [&](const std::string &name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
-  while (std::getline(table, line))
-    {
-      const auto v = Utilities::split_string_list(line, ',');
-      rows[std::stod(v[column("step")])].emplace_back(Point<2>(std::stod(v[column("x")]), std::stod(v[column("y")])),
-                                                      std::stod(v[column("radius")]));
-    }
+  for (const auto &r : dlmfd_tests::read_table("run/particles.csv"))
+    rows[r.at("step")].emplace_back(Point<2>(r.at("x"), r.at("y")), r.at("radius"));
   double gap = 1e300, wall = 1e300;
   for (const auto &[step, ps] : rows)
     for (unsigned int i = 0; i < ps.size(); ++i)

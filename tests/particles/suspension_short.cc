@@ -31,18 +31,11 @@ int main(int argc, char **argv)
   simulation.run();
   const auto &particles = simulation.particle_coupling()->particles();
 
-  double        worst = 0, most = 0;
-  std::ifstream stats("run/statistics.csv");
-  std::string   line;
-  std::getline(stats, line);
-  const auto header = Utilities::split_string_list(line, ',');
-  const auto residual = std::find(header.begin(), header.end(), "uzawa_residual_velocity") - header.begin();
-  const auto count    = std::find(header.begin(), header.end(), "uzawa_it_velocity") - header.begin();
-  while (std::getline(stats, line))
+  double worst = 0, most = 0;
+  for (const auto &row : dlmfd_tests::read_table("run/statistics.csv"))
     {
-      const auto v = Utilities::split_string_list(line, ',');
-      worst        = std::max(worst, std::stod(v[residual]));
-      most         = std::max(most, std::stod(v[count]));
+      worst = std::max(worst, row.at("uzawa_residual_velocity"));
+      most  = std::max(most, row.at("uzawa_it_velocity"));
     }
   double gap = 1e300;
   for (unsigned int i = 0; i < particles.size(); ++i)
