@@ -5,8 +5,8 @@
 // Why not FEValuesBase::get_function_values. In deal.II 9.4 each call
 // allocates an aligned Vector for the cell's DoF values and reads them again
 // from the (ghosted Trilinos) vector: with six such calls per cell in the
-// fluid right-hand side, malloc and free were about 15 % of the fluid step
-// (perf, cavity at 256^2; doc/benchmarks.md). The sums here run over the
+// fluid right-hand side, malloc and free took a large share of the step
+// (doc/benchmarks.md, the profile of issue 18). The sums here run over the
 // shape functions in the same order as deal.II's, so the results are the
 // same to the last bit.
 #pragma once
