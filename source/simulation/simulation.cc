@@ -403,6 +403,21 @@ namespace dlmfd
     if (!std::isfinite(residual))
       throw RunError("the solution is not finite (NaN or Inf) at step " + std::to_string(step) +
                      ", t = " + std::to_string(time) + "; the run is unstable (reduce the time step?)");
+    // the convection of (49) and (60) is explicit (Adams-Bashforth): past
+    // a Courant number of 1 a convection-dominated field grows without
+    // bound while staying finite for many steps (said once per run)
+    if (!courant_warned)
+      {
+        const double courant = flow_solver->new_velocity().linfty_norm() * parameters.time.time_step /
+                               fluid_mesh.cell_size();
+        if (courant > 1.)
+          {
+            courant_warned = true;
+            if (Utilities::MPI::this_mpi_process(comm) == 0) // stdout, as the other warnings: stderr is for errors
+              std::cout << "dlmfd: warning: Courant number max|u| dt / h = " << courant << " > 1 at t = " << time
+                        << ": the explicit convection is likely unstable (reduce the time step)" << std::endl;
+          }
+      }
     return residual;
   }
 

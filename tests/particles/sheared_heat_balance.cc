@@ -27,7 +27,7 @@ int main(int argc, char **argv)
     {"geometry/length=4", "geometry/height=4", "geometry/cells per unit length=8", "particles/particles=2, 2, 0.5",
      "boundary conditions/bottom/wall velocity=-2, 0", "boundary conditions/top/wall velocity=2, 0",
      "boundary conditions/top/wall temperature=4", "initial conditions/velocity=y - 2; 0",
-     "physics/Peclet number=0.2", "time/end time=12", "time/output interval=100", "output/output directory=run",
+     "physics/Peclet number=0.2", "time/time step=0.01", "time/end time=12", "time/output interval=100", "output/output directory=run",
      "output/verbose=false"});
   Simulation<2> simulation(p, comm);
   simulation.run();

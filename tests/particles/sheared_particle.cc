@@ -19,7 +19,7 @@ int main(int argc, char **argv)
 
   const Parameters p = dlmfd_tests::case_parameters(
     dlmfd_tests::repository_file("prm/sheared_particle.prm"),
-    {"geometry/cells per unit length=8", "time/end time=0.5", "time/output interval=50",
+    {"geometry/cells per unit length=8", "time/time step=0.01", "time/end time=0.5", "time/output interval=50",
      "output/output directory=run", "output/verbose=false"});
   Simulation<2>    simulation(p, comm);
   const RunSummary s = simulation.run();

@@ -123,5 +123,6 @@ namespace dlmfd
     // the timers of the segments before a resume: section -> (calls, seconds)
     std::map<std::string, std::pair<double, double>> timers_before;
     bool                              is_set_up = false;
+    bool                              courant_warned = false; // the Courant warning, once per run
   };
 } // namespace dlmfd
