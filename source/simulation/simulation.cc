@@ -403,22 +403,26 @@ namespace dlmfd
     if (!std::isfinite(residual))
       throw RunError("the solution is not finite (NaN or Inf) at step " + std::to_string(step) +
                      ", t = " + std::to_string(time) + "; the run is unstable (reduce the time step?)");
+    return residual;
+  }
+
+  template <int dim>
+  void Simulation<dim>::warn_on_courant_number(const double time)
+  {
     // the convection of (49) and (60) is explicit (Adams-Bashforth): past
     // a Courant number of 1 a convection-dominated field grows without
     // bound while staying finite for many steps (said once per run)
-    if (!courant_warned)
+    if (courant_warned)
+      return;
+    const double courant =
+      flow_solver->new_velocity().linfty_norm() * parameters.time.time_step / fluid_mesh.cell_size();
+    if (courant > 1.)
       {
-        const double courant = flow_solver->new_velocity().linfty_norm() * parameters.time.time_step /
-                               fluid_mesh.cell_size();
-        if (courant > 1.)
-          {
-            courant_warned = true;
-            if (Utilities::MPI::this_mpi_process(comm) == 0) // stdout, as the other warnings: stderr is for errors
-              std::cout << "dlmfd: warning: Courant number max|u| dt / h = " << courant << " > 1 at t = " << time
-                        << ": the explicit convection is likely unstable (reduce the time step)" << std::endl;
-          }
+        courant_warned = true;
+        if (Utilities::MPI::this_mpi_process(comm) == 0) // stdout, as the other warnings: stderr is for errors
+          std::cout << "dlmfd: warning: Courant number max|u| dt / h = " << courant << " > 1 at t = " << time
+                    << ": the explicit convection is likely unstable (reduce the time step)" << std::endl;
       }
-    return residual;
   }
 
   template <int dim>
@@ -517,6 +521,7 @@ namespace dlmfd
         temperature_step(time);
         fluid_step(time);
         const double residual = steady_residual(step, time);
+        warn_on_courant_number(time);
         advance(time);
 
         const bool steady = time_parameters.steady_state_tolerance > 0 && residual < time_parameters.steady_state_tolerance;

@@ -160,6 +160,10 @@ add_test(NAME cli.isotherm_picture
 add_test(NAME cli.vtu_interval
   COMMAND bash -c "rm -rf vtu_interval && $<TARGET_FILE:dlmfd> --set 'particles/particles=' --set 'geometry/cells per unit length=4' --set 'time/time step=0.01' --set 'time/end time=0.1' --set 'time/output interval=2' --set 'output/write vtu=true' --set 'output/vtu interval=3' --set 'time/steady state tolerance=0' --set 'output/verbose=false' --set 'output/output directory=vtu_interval' ${_dir}/../../prm/sheared_particle.prm && test \"$(cd vtu_interval && ls fluid_*.pvtu | tr '\\n' ' ')\" = 'fluid_000000.pvtu fluid_000006.pvtu fluid_000010.pvtu ' && test $(grep -c '<DataSet' vtu_interval/fluid.pvd) = 3 && test $(tail -n +2 vtu_interval/statistics.csv | wc -l) = 5"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# the one-time Courant warning: dt = 0.01 at h = a/8 in the sheared cell (1.28 at the plates), and none at its dt
+add_test(NAME cli.courant_warning
+  COMMAND bash -c "$<TARGET_FILE:dlmfd> --set 'particles/particles=' --set 'time/time step=0.01' --set 'time/end time=0.03' --set 'output/write vtu=false' --set 'output/verbose=false' --set 'output/output directory=courant' ${_dir}/../../prm/sheared_particle.prm > courant.out && test $(grep -c 'Courant number max|u| dt / h = 1.28 > 1' courant.out) = 1 && $<TARGET_FILE:dlmfd> --set 'particles/particles=' --set 'time/end time=0.0075' --set 'output/write vtu=false' --set 'output/verbose=false' --set 'output/output directory=courant' ${_dir}/../../prm/sheared_particle.prm > courant.out && ! grep -q Courant courant.out"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the running means of k_d, k_e and the plate gradient that the sheared-suspension plots read
 add_test(NAME cli.running_means COMMAND /usr/bin/python3 ${_dir}/running_means_check.py ${_dir}/../../doc/running_means.py
   ${CMAKE_CURRENT_BINARY_DIR}/running_means)

@@ -71,6 +71,8 @@ namespace dlmfd
     void fluid_step(double time);
     /// max relative change per unit time of u, T (and lambda_T); throws on NaN.
     double steady_residual(unsigned int step, double time);
+    /// Once per run: a warning when max|u| dt / h of the new velocity exceeds 1.
+    void warn_on_courant_number(double time);
     /// The new levels become current; the particles move (and the channel shifts).
     void advance(double time);
     void write_output(unsigned int step, double time, double steady_residual, bool last, RunSummary &summary);
