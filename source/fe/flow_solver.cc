@@ -3,6 +3,7 @@
 #include <dlmfd/mesh/constraint_tools.h>
 #include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/core/profile.h>
+#include <dlmfd/fe/cell_dof_table.h>
 #include <dlmfd/fe/cell_values.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/linear_solve.h>
@@ -55,6 +56,7 @@ namespace dlmfd
     correction.reinit(owned_u, comm);
     pressure_acceleration.reinit(owned_u, comm);
     u_owned.reinit(owned_u, comm);
+    velocity_cells = std::make_unique<CellDofTable<dim>>(dof_u, u_current, &viscous_rhs, &constraints_u);
     rhs_p.reinit(owned_p, comm);
     p_current.reinit(owned_p, comm);
     p_new.reinit(owned_p, comm);
@@ -289,13 +291,33 @@ namespace dlmfd
     viscous_rhs = 0.;
     momentum_source->set_time(time - 0.5 * dt);
 
+    // All cells are translates of one square: the shape values and
+    // gradients at the quadrature points of the first cell hold for all
+    // (the quadrature points themselves only for a source that needs them).
     const Quadrature<dim> quadrature = cell_quadrature<dim>(parameters.fe.quadrature);
-    FEValues<dim>         fe_values(fe_u, quadrature,
-                            update_values | update_gradients | update_quadrature_points |
-                              update_JxW_values);
+    FEValues<dim>         fe_values(fe_u, quadrature, update_values | update_gradients | update_JxW_values);
     FEValues<dim>         fe_values_T(temperature.dof_handler->get_fe(), quadrature, update_values);
+    FEValues<dim>         fe_points(fe_u, quadrature, update_quadrature_points);
     const unsigned int               n   = fe_u.n_dofs_per_cell();
     const unsigned int               n_q = quadrature.size();
+    if (velocity_cells->n_cells() == 0)
+      {
+        viscous_rhs.compress(VectorOperation::add);
+        return add_pressure_acceleration();
+      }
+    if (!temperature_cells || &temperature_cells->dof_handler() != temperature.dof_handler)
+      temperature_cells = std::make_unique<CellDofTable<dim>>(*temperature.dof_handler, *temperature.current);
+    {
+      const auto first = first_owned_cell(dof_u);
+      fe_values.reinit(first);
+      fe_values_T.reinit(typename DoFHandler<dim>::active_cell_iterator(&mesh.triangulation(), first->level(),
+                                                                       first->index(), temperature.dof_handler));
+    }
+    const double *u_n_array   = velocity_cells->values_of(u_current);
+    const double *u_nm1_array = velocity_cells->values_of(u_previous);
+    const double *T_n_array   = temperature_cells->values_of(*temperature.current);
+    const double *T_nm1_array = temperature_cells->values_of(*temperature.previous);
+    double       *rhs_array   = velocity_cells->owned_values_of(viscous_rhs);
 
     std::vector<Tensor<1, dim>> u_n(n_q), u_nm1(n_q);
     std::vector<Tensor<2, dim>> grad_u_n(n_q), grad_u_nm1(n_q);
@@ -309,17 +331,14 @@ namespace dlmfd
     std::vector<types::global_dof_index> dofs_u(n);
     const std::vector<unsigned int>      component = shape_components(fe_u);
 
+    unsigned int k = 0; // the cell's row in the tables
     for (const auto &cell : dof_u.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          fe_values.reinit(cell);
-          typename DoFHandler<dim>::active_cell_iterator cell_T(&mesh.triangulation(), cell->level(),
-                                                                cell->index(), temperature.dof_handler);
-          fe_values_T.reinit(cell_T);
-          cell->get_dof_values(u_current, local_u);
-          cell->get_dof_values(u_previous, local_u_old);
-          cell_T->get_dof_values(*temperature.current, local_T);
-          cell_T->get_dof_values(*temperature.previous, local_T_old);
+          velocity_cells->get(u_n_array, k, local_u);
+          velocity_cells->get(u_nm1_array, k, local_u_old);
+          temperature_cells->get(T_n_array, k, local_T);
+          temperature_cells->get(T_nm1_array, k, local_T_old);
           vector_values(fe_values, component, local_u, u_n);
           vector_values(fe_values, component, local_u_old, u_nm1);
           vector_gradients(fe_values, component, local_u, grad_u_n);
@@ -327,7 +346,10 @@ namespace dlmfd
           scalar_values(fe_values_T, local_T, T_n);
           scalar_values(fe_values_T, local_T_old, T_nm1);
           if (!momentum_source_value)
-            momentum_source->vector_value_list(fe_values.get_quadrature_points(), f);
+            {
+              fe_points.reinit(cell);
+              momentum_source->vector_value_list(fe_points.get_quadrature_points(), f);
+            }
 
           // (M/dt - A/(2Re)) u^n
           for (unsigned int i = 0; i < n; ++i)
@@ -349,12 +371,23 @@ namespace dlmfd
               for (unsigned int i = 0; i < n; ++i)
                 cell_rhs(i) += rhs[component[i]] * fe_values.shape_value(i, q) * fe_values.JxW(q);
             }
-          cell->get_dof_indices(dofs_u);
-          // the local viscous matrix carries the wall velocities into the rhs
-          constraints_u.distribute_local_to_global(cell_rhs, dofs_u, viscous_rhs, local_viscous);
+          if (velocity_cells->is_interior(k))
+            velocity_cells->add(cell_rhs, k, rhs_array);
+          else
+            {
+              velocity_cells->get_dof_indices(k, dofs_u);
+              // the local viscous matrix carries the wall velocities into the rhs
+              constraints_u.distribute_local_to_global(cell_rhs, dofs_u, viscous_rhs, local_viscous);
+            }
+          ++k;
         }
     viscous_rhs.compress(VectorOperation::add);
+    add_pressure_acceleration();
+  }
 
+  template <int dim>
+  void FlowSolver<dim>::add_pressure_acceleration()
+  {
     // + M M_L^-1 B^T p^n: the pressure acceleration -grad p^n as the nodal
     // field M_L^-1 B^T p^n, tested with the same mass M as du/dt. With a
     // lumped M this is B^T p^n. With a consistent M, the plain B^T p^n would

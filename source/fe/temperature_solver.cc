@@ -47,6 +47,7 @@ namespace dlmfd
     rhs_unconstrained.reinit(owned, comm);
     T_owned.reinit(owned, comm);
     source_scratch.reinit(owned, comm);
+    temperature_cells = std::make_unique<CellDofTable<dim>>(dof_T, T_current, &rhs, &constraints_T);
 
     wall_dofs = wall_flux_dofs(dof_T, mesh, parameters.boundary);
   }
@@ -190,11 +191,34 @@ namespace dlmfd
     rhs_unconstrained = 0.;
     heat_source->set_time(time - 0.5 * dt);
 
+    // All cells are translates of one square: the shape values and
+    // gradients at the quadrature points of the first cell hold for all
+    // (the quadrature points themselves only for a source that needs them).
     const Quadrature<dim> quadrature = cell_quadrature<dim>(parameters.fe.quadrature);
-    FEValues<dim>         fe_values(fe, quadrature,
-                            update_values | update_gradients | update_quadrature_points |
-                              update_JxW_values);
+    FEValues<dim>         fe_values(fe, quadrature, update_values | update_gradients | update_JxW_values);
     FEValues<dim>         fe_values_u(velocity.dof_handler->get_fe(), quadrature, update_values);
+    FEValues<dim>         fe_points(fe, quadrature, update_quadrature_points);
+    if (temperature_cells->n_cells() == 0)
+      {
+        rhs.compress(VectorOperation::add);
+        rhs_unconstrained.compress(VectorOperation::add);
+        return;
+      }
+    if (!velocity_cells || &velocity_cells->dof_handler() != velocity.dof_handler)
+      velocity_cells = std::make_unique<CellDofTable<dim>>(*velocity.dof_handler, *velocity.current);
+    {
+      const auto first = first_owned_cell(dof_T);
+      fe_values.reinit(first);
+      fe_values_u.reinit(typename DoFHandler<dim>::active_cell_iterator(&mesh.triangulation(), first->level(),
+                                                                       first->index(), velocity.dof_handler));
+    }
+    const double *u_n_array   = velocity_cells->values_of(*velocity.current);
+    const double *u_nm1_array = velocity_cells->values_of(*velocity.previous);
+    const double *T_n_array   = temperature_cells->values_of(T_current);
+    const double *T_nm1_array = temperature_cells->values_of(T_previous);
+    double       *rhs_array   = temperature_cells->owned_values_of(rhs);
+    double       *rhs_unconstrained_array = temperature_cells->owned_values_of(rhs_unconstrained);
+
     const unsigned int               n   = fe.n_dofs_per_cell();
     const unsigned int               n_q = quadrature.size();
     std::vector<Tensor<1, dim>>      u_n(n_q), u_nm1(n_q), grad_T_n(n_q), grad_T_nm1(n_q);
@@ -207,17 +231,14 @@ namespace dlmfd
     if (heat_source_value)
       std::fill(Q.begin(), Q.end(), (*heat_source_value)[0]);
 
+    unsigned int k = 0; // the cell's row in the tables
     for (const auto &cell : dof_T.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          fe_values.reinit(cell);
-          typename DoFHandler<dim>::active_cell_iterator cell_u(&mesh.triangulation(), cell->level(),
-                                                                cell->index(), velocity.dof_handler);
-          fe_values_u.reinit(cell_u);
-          cell_u->get_dof_values(*velocity.current, local_u);
-          cell_u->get_dof_values(*velocity.previous, local_u_old);
-          cell->get_dof_values(T_current, local_T);
-          cell->get_dof_values(T_previous, local_T_old);
+          velocity_cells->get(u_n_array, k, local_u);
+          velocity_cells->get(u_nm1_array, k, local_u_old);
+          temperature_cells->get(T_n_array, k, local_T);
+          temperature_cells->get(T_nm1_array, k, local_T_old);
           vector_values(fe_values_u, velocity_component, local_u, u_n);
           vector_values(fe_values_u, velocity_component, local_u_old, u_nm1);
           if (conservative)
@@ -231,7 +252,10 @@ namespace dlmfd
               scalar_gradients(fe_values, local_T_old, grad_T_nm1);
             }
           if (!heat_source_value)
-            heat_source->value_list(fe_values.get_quadrature_points(), Q);
+            {
+              fe_points.reinit(cell);
+              heat_source->value_list(fe_points.get_quadrature_points(), Q);
+            }
 
           for (unsigned int i = 0; i < n; ++i)
             {
@@ -259,9 +283,18 @@ namespace dlmfd
                     cell_rhs(i) += f * fe_values.shape_value(i, q) * fe_values.JxW(q);
                 }
             }
-          cell->get_dof_indices(dofs);
-          rhs_unconstrained.add(dofs, cell_rhs);
-          constraints_T.distribute_local_to_global(cell_rhs, dofs, rhs, local_system);
+          if (temperature_cells->is_interior(k))
+            {
+              temperature_cells->add(cell_rhs, k, rhs_unconstrained_array);
+              temperature_cells->add(cell_rhs, k, rhs_array);
+            }
+          else
+            {
+              temperature_cells->get_dof_indices(k, dofs);
+              rhs_unconstrained.add(dofs, cell_rhs);
+              constraints_T.distribute_local_to_global(cell_rhs, dofs, rhs, local_system);
+            }
+          ++k;
         }
     rhs.compress(VectorOperation::add);
     rhs_unconstrained.compress(VectorOperation::add);

@@ -18,6 +18,7 @@
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/mesh/fluid_field.h>
 #include <dlmfd/mesh/fluid_mesh.h>
+#include <dlmfd/fe/cell_dof_table.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/mesh/cell_shift.h>
 #include <dlmfd/mesh/field_levels.h>
@@ -116,6 +117,7 @@ namespace dlmfd
     void find_pressure_null_space();
     void remove_null_space(TrilinosWrappers::MPI::Vector &v) const;
     void assemble_viscous_rhs(const FieldLevels<dim> &temperature, double time);
+    void add_pressure_acceleration();
 
     const FluidMesh<dim> &mesh;
     const Parameters     &parameters;
@@ -158,6 +160,9 @@ namespace dlmfd
 
     // Local matrices of the (uniform) mesh's square cell
     FullMatrix<double> local_mass, local_stiffness, local_viscous, local_gradient;
+
+    // the velocity and temperature DoFs of the owned cells (right-hand sides)
+    std::unique_ptr<CellDofTable<dim>> velocity_cells, temperature_cells;
 
     std::unique_ptr<CellShift<dim>> velocity_shift, pressure_shift;
     unsigned int velocity_iterations = 0;

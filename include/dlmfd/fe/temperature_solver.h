@@ -18,6 +18,7 @@
 #include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/mesh/fluid_field.h>
 #include <dlmfd/mesh/fluid_mesh.h>
+#include <dlmfd/fe/cell_dof_table.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/mesh/cell_shift.h>
 #include <dlmfd/mesh/field_levels.h>
@@ -142,6 +143,8 @@ namespace dlmfd
     std::unique_ptr<FunctionParser<dim>> heat_source;
     std::optional<Vector<double>>        heat_source_value; // if constant (no parser per point)
     std::unique_ptr<CellShift<dim>>      shift;
+    // the temperature and velocity DoFs of the owned cells (right-hand side)
+    std::unique_ptr<CellDofTable<dim>> temperature_cells, velocity_cells;
     unsigned int                         iterations = 0;
   };
 } // namespace dlmfd
