@@ -4,6 +4,7 @@
 #include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/core/profile.h>
 #include <dlmfd/fe/cell_dof_table.h>
+#include <dlmfd/fe/cell_matrices.h>
 #include <dlmfd/fe/cell_values.h>
 #include <dlmfd/fe/flow_solver.h>
 #include <dlmfd/fe/linear_solve.h>
@@ -112,78 +113,50 @@ namespace dlmfd
     gradient.reinit(sp_up);
     divergence.reinit(sp_pu);
 
-    lumped_mass_vector.reinit(owned_u, comm);
-
     // All cells are translates of one square: one set of local matrices.
     const Quadrature<dim> quadrature = cell_quadrature<dim>(parameters.fe.quadrature);
-    const Quadrature<dim> mass_quadrature =
-      parameters.fe.mass_matrix == FiniteElementParameters::MassMatrix::lumped ?
-        Quadrature<dim>(QTrapezoid<dim>()) :
-        Quadrature<dim>(QGauss<dim>(2));
-    FEValues<dim> fe_values(fe_u, quadrature, update_values | update_gradients | update_JxW_values);
-    FEValues<dim> fe_values_mass(fe_u, mass_quadrature, update_values | update_JxW_values);
-    const FEValuesExtractors::Vector velocities(0);
-    const unsigned int               n = fe_u.n_dofs_per_cell();
-    FullMatrix<double>               M(n, n), A(n, n), K(n, n), G(n, 1), D(1, n);
-    Vector<double>                   lumped(n);
-    bool                             computed = false;
+    {
+      const CellMatrices local = cell_matrices(dof_u, quadrature, mass_quadrature<dim>(parameters.fe.mass_matrix));
+      local_mass      = local.mass;
+      local_stiffness = local.stiffness;
+    }
+    const unsigned int n = fe_u.n_dofs_per_cell();
+    local_viscous.reinit(n, n);
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        local_viscous(i, j) = local_mass(i, j) / dt + 0.5 * nu * local_stiffness(i, j);
+    // G_i = int div phi_i: the Q1-P0 gradient (B^T) of the cell
+    local_gradient.reinit(n, 1);
+    {
+      FEValues<dim> fe_values(fe_u, quadrature, update_gradients | update_JxW_values);
+      fe_values.reinit(first_owned_cell(dof_u));
+      const FEValuesExtractors::Vector velocities(0);
+      for (unsigned int q = 0; q < quadrature.size(); ++q)
+        for (unsigned int i = 0; i < n; ++i)
+          local_gradient(i, 0) += fe_values[velocities].divergence(i, q) * fe_values.JxW(q);
+    }
+    FullMatrix<double> local_divergence(1, n);
+    local_divergence.copy_transposed(local_gradient);
 
     for (const auto &cell : dof_u.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          if (!computed)
-            {
-              fe_values.reinit(cell);
-              fe_values_mass.reinit(cell);
-              M = 0;
-              A = 0;
-              G = 0;
-              lumped = 0;
-              for (unsigned int q = 0; q < mass_quadrature.size(); ++q)
-                for (unsigned int i = 0; i < n; ++i)
-                  for (unsigned int j = 0; j < n; ++j)
-                    M(i, j) += fe_values_mass[velocities].value(i, q) *
-                               fe_values_mass[velocities].value(j, q) * fe_values_mass.JxW(q);
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    for (unsigned int j = 0; j < n; ++j)
-                      A(i, j) += scalar_product(fe_values[velocities].gradient(i, q),
-                                                fe_values[velocities].gradient(j, q)) *
-                                 fe_values.JxW(q);
-                    G(i, 0) += fe_values[velocities].divergence(i, q) * fe_values.JxW(q);
-                  }
-              // M_L: row sums of the (exact) mass, the trapezoidal rule for Q1
-              for (unsigned int i = 0; i < n; ++i)
-                for (unsigned int j = 0; j < n; ++j)
-                  lumped(i) += M(i, j);
-              for (unsigned int i = 0; i < n; ++i)
-                for (unsigned int j = 0; j < n; ++j)
-                  K(i, j) = M(i, j) / dt + 0.5 * nu * A(i, j);
-              D.copy_transposed(G);
-              local_mass      = M;
-              local_stiffness = A;
-              local_viscous   = K;
-              local_gradient  = G;
-              computed        = true;
-            }
           cell->get_dof_indices(dofs_u);
           typename DoFHandler<dim>::active_cell_iterator cell_p(&mesh.triangulation(), cell->level(),
                                                                 cell->index(), &dof_p);
           cell_p->get_dof_indices(dofs_p);
-          constraints_u.distribute_local_to_global(M, dofs_u, mass);
-          constraints_u.distribute_local_to_global(A, dofs_u, stiffness);
-          constraints_u.distribute_local_to_global(K, dofs_u, viscous_matrix);
-          constraints_u.distribute_local_to_global(G, dofs_u, no_constraints_p, dofs_p, gradient);
-          divergence.add(dofs_p, dofs_u, D);
-          constraints_u.distribute_local_to_global(lumped, dofs_u, lumped_mass_vector);
+          constraints_u.distribute_local_to_global(local_mass, dofs_u, mass);
+          constraints_u.distribute_local_to_global(local_stiffness, dofs_u, stiffness);
+          constraints_u.distribute_local_to_global(local_viscous, dofs_u, viscous_matrix);
+          constraints_u.distribute_local_to_global(local_gradient, dofs_u, no_constraints_p, dofs_p, gradient);
+          divergence.add(dofs_p, dofs_u, local_divergence);
         }
     mass.compress(VectorOperation::add);
     stiffness.compress(VectorOperation::add);
     viscous_matrix.compress(VectorOperation::add);
     gradient.compress(VectorOperation::add);
     divergence.compress(VectorOperation::add);
-    lumped_mass_vector.compress(VectorOperation::add);
+    lumped_mass_vector = dlmfd::lumped_mass(dof_u, constraints_u, mesh.cell_size(), comm);
 
     // M_L^-1, zero on constrained rows: those velocities are not corrected
     inverse_lumped_mass = inverse_on_unconstrained(lumped_mass_vector, constraints_u);

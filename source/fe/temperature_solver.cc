@@ -4,6 +4,7 @@
 #include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/core/profile.h>
+#include <dlmfd/fe/cell_matrices.h>
 #include <dlmfd/fe/cell_values.h>
 #include <dlmfd/fe/temperature_solver.h>
 
@@ -47,6 +48,7 @@ namespace dlmfd
     rhs_unconstrained.reinit(owned, comm);
     T_owned.reinit(owned, comm);
     source_scratch.reinit(owned, comm);
+    T_guess.reinit(owned, comm);
     temperature_cells = std::make_unique<CellDofTable<dim>>(dof_T, T_current, &rhs, &constraints_T);
 
     wall_dofs = wall_flux_dofs(dof_T, mesh, parameters.boundary);
@@ -75,42 +77,22 @@ namespace dlmfd
     stiffness.reinit(sp);
     system_matrix.reinit(sp);
 
-    const Quadrature<dim> quadrature = cell_quadrature<dim>(parameters.fe.quadrature);
-    const Quadrature<dim> mass_quadrature =
-      parameters.fe.mass_matrix == FiniteElementParameters::MassMatrix::lumped ?
-        Quadrature<dim>(QTrapezoid<dim>()) :
-        Quadrature<dim>(QGauss<dim>(2));
-    FEValues<dim>      fe_values(fe, quadrature, update_gradients | update_JxW_values);
-    FEValues<dim>      fe_values_mass(fe, mass_quadrature, update_values | update_JxW_values);
+    // all cells are translates of one square: one set of local matrices
+    {
+      const CellMatrices local = cell_matrices(dof_T, cell_quadrature<dim>(parameters.fe.quadrature),
+                                               mass_quadrature<dim>(parameters.fe.mass_matrix));
+      local_mass      = local.mass;
+      local_stiffness = local.stiffness;
+    }
     const unsigned int n = fe.n_dofs_per_cell();
-    local_mass.reinit(n, n);
-    local_stiffness.reinit(n, n);
     local_system.reinit(n, n);
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        local_system(i, j) = local_mass(i, j) / dt + theta * kappa * local_stiffness(i, j);
     std::vector<types::global_dof_index> dofs(n);
-    bool                                 computed = false;
-
     for (const auto &cell : dof_T.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          if (!computed) // all cells are translates of one square
-            {
-              fe_values.reinit(cell);
-              fe_values_mass.reinit(cell);
-              for (unsigned int q = 0; q < mass_quadrature.size(); ++q)
-                for (unsigned int i = 0; i < n; ++i)
-                  for (unsigned int j = 0; j < n; ++j)
-                    local_mass(i, j) += fe_values_mass.shape_value(i, q) *
-                                        fe_values_mass.shape_value(j, q) * fe_values_mass.JxW(q);
-              for (unsigned int q = 0; q < quadrature.size(); ++q)
-                for (unsigned int i = 0; i < n; ++i)
-                  for (unsigned int j = 0; j < n; ++j)
-                    local_stiffness(i, j) += fe_values.shape_grad(i, q) * fe_values.shape_grad(j, q) *
-                                             fe_values.JxW(q);
-              for (unsigned int i = 0; i < n; ++i)
-                for (unsigned int j = 0; j < n; ++j)
-                  local_system(i, j) = local_mass(i, j) / dt + theta * kappa * local_stiffness(i, j);
-              computed = true;
-            }
           cell->get_dof_indices(dofs);
           constraints_T.distribute_local_to_global(local_mass, dofs, mass);
           constraints_T.distribute_local_to_global(local_stiffness, dofs, stiffness);
@@ -120,22 +102,8 @@ namespace dlmfd
     stiffness.compress(VectorOperation::add);
     system_matrix.compress(VectorOperation::add);
 
-    // M_L^-1 for the multiplier step (61): row sums of the exact mass
-    {
-      TrilinosWrappers::MPI::Vector lumped(owned, comm);
-      Vector<double>                local(n);
-      for (unsigned int i = 0; i < n; ++i)
-        for (unsigned int j = 0; j < n; ++j)
-          local(i) += local_mass(i, j); // row sums are the same for both rules
-      for (const auto &cell : dof_T.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            cell->get_dof_indices(dofs);
-            constraints_T.distribute_local_to_global(local, dofs, lumped);
-          }
-      lumped.compress(VectorOperation::add);
-      inverse_lumped_mass = inverse_on_unconstrained(lumped, constraints_T);
-    }
+    // M_L^-1 for the multiplier step (61)
+    inverse_lumped_mass = dlmfd::inverse_lumped_mass(dof_T, constraints_T, mesh.cell_size(), comm);
 
     preconditioner.initialize(system_matrix, dt * kappa / std::pow(mesh.cell_size(), 2));
   }

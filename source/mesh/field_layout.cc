@@ -73,8 +73,8 @@ namespace dlmfd
   }
 
   template <int dim>
-  TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
-                                                    const double cell_size, const MPI_Comm comm)
+  TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
+                                            const double cell_size, const MPI_Comm comm)
   {
     TrilinosWrappers::MPI::Vector        lumped(dofs.locally_owned_dofs(), comm);
     const unsigned int                   n = dofs.get_fe().n_dofs_per_cell();
@@ -88,7 +88,14 @@ namespace dlmfd
           constraints.distribute_local_to_global(local, indices, lumped);
         }
     lumped.compress(VectorOperation::add);
-    return inverse_on_unconstrained(lumped, constraints);
+    return lumped;
+  }
+
+  template <int dim>
+  TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
+                                                    const double cell_size, const MPI_Comm comm)
+  {
+    return inverse_on_unconstrained(lumped_mass(dofs, constraints, cell_size, comm), constraints);
   }
 
   template <int dim>
@@ -193,6 +200,8 @@ namespace dlmfd
                                           AffineConstraints<double> &);
   template void make_temperature_constraints(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &,
                                              AffineConstraints<double> &);
+  template TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &, double,
+                                                      MPI_Comm);
   template TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &,
                                                              double, MPI_Comm);
   template WallDofs wall_flux_dofs(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &);

@@ -41,6 +41,15 @@ namespace dlmfd
     return QGauss<dim>(2);
   }
 
+  template <int dim>
+  Quadrature<dim> mass_quadrature(const FiniteElementParameters::MassMatrix choice)
+  {
+    if (choice == FiniteElementParameters::MassMatrix::lumped)
+      return QTrapezoid<dim>();
+    return QGauss<dim>(2);
+  }
+
   template class FluidMesh<2>;
   template Quadrature<2> cell_quadrature<2>(FiniteElementParameters::Quadrature);
+  template Quadrature<2> mass_quadrature<2>(FiniteElementParameters::MassMatrix);
 } // namespace dlmfd

@@ -134,7 +134,7 @@ namespace dlmfd
     TrilinosWrappers::MPI::Vector T_current, T_previous, T_new; // ghosted
     TrilinosWrappers::MPI::Vector rhs;                          // constrained, for the solve
     TrilinosWrappers::MPI::Vector rhs_unconstrained;            // for the wall fluxes
-    TrilinosWrappers::MPI::Vector T_owned, source_scratch;      // scratch
+    TrilinosWrappers::MPI::Vector T_owned, source_scratch, T_guess; // scratch
 
     /// For every side, the locally owned DoFs on it with the weight they
     /// count with in that side's heat flux.

@@ -32,9 +32,14 @@ namespace dlmfd
   void make_temperature_constraints(const DoFHandler<dim> &dofs, const FluidMesh<dim> &mesh,
                                     const BoundaryParameters &boundary, AffineConstraints<double> &constraints);
 
-  /// int phi_i (the trapezoidal rule: |K|/2^dim from every cell at node i),
-  /// condensed with @p constraints, as 1/M_L on unconstrained DoFs and 0 on
-  /// constrained ones. For a vector field every component gets the same.
+  /// The lumped mass M_L: int phi_i (the row sums of the Q1 mass, |K|/2^dim
+  /// from every cell at node i), condensed with @p constraints. For a vector
+  /// field every component gets the same. The one place M_L is formed.
+  template <int dim>
+  TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
+                                            double cell_size, MPI_Comm comm);
+
+  /// 1/M_L on unconstrained DoFs and 0 on constrained ones (lumped_mass()).
   template <int dim>
   TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
                                                     double cell_size, MPI_Comm comm);

@@ -54,6 +54,11 @@ namespace dlmfd
   template <int dim>
   Quadrature<dim> cell_quadrature(FiniteElementParameters::Quadrature choice);
 
+  /// The quadrature of the mass matrices: 2x2 Gauss (consistent) or the
+  /// trapezoidal rule (lumped), by FiniteElementParameters::MassMatrix.
+  template <int dim>
+  Quadrature<dim> mass_quadrature(FiniteElementParameters::MassMatrix choice);
+
   /// Copies a 2-vector of the parameter file into a Tensor<1, dim>.
   template <int dim>
   Tensor<1, dim> to_dim(const Tensor<1, 2> &v)
