@@ -391,7 +391,11 @@ namespace dlmfd
         pressure_acceleration.scale(inverse_lumped_mass);
         mass.vmult_add(viscous_rhs, pressure_acceleration);
       }
+    // first guess: u^n extrapolated, 2 u^n - u^{n-1}, O(dt^2) from u#
+    // where u^n is O(dt) from it (fewer CG iterations to the same residual)
+    u_owned = u_previous;
     u_sharp = u_current;
+    u_sharp.sadd(2., -1., u_owned);
     {
       const ProfileScope scope("flow: viscous CG");
       velocity_iterations = solve_cg(viscous_matrix, u_sharp, viscous_rhs, viscous_preconditioner,

@@ -276,8 +276,11 @@ namespace dlmfd
         rhs += *force;
         rhs_unconstrained += *force;
       }
+    // first guess: T^n extrapolated, 2 T^n - T^{n-1} (O(dt^2) from T^{n+1})
     TrilinosWrappers::MPI::Vector &T = T_owned;
-    T = T_current;
+    T_guess = T_previous;
+    T       = T_current;
+    T.sadd(2., -1., T_guess);
     {
       const ProfileScope scope("temperature: CG");
       iterations = solve_cg(system_matrix, T, rhs, preconditioner, parameters.solvers.temperature_tolerance,

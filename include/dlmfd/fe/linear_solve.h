@@ -47,8 +47,10 @@ namespace dlmfd
       else
         jacobi.vmult(dst, src);
     }
-    /// Above this diffusion number nu dt / h^2 AMG pays off.
-    static constexpr double amg_threshold = 2.;
+    /// Above this diffusion number nu dt / h^2 AMG pays off: on the cavity
+    /// one ML V-cycle (Chebyshev smoothing) costs 6.7 Jacobi-CG iterations,
+    /// and the two cost the same per solve at 18.6 (doc/benchmarks.md).
+    static constexpr double amg_threshold = 16.;
 
   private:
     bool                                        use_amg = false;
