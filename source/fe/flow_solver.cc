@@ -173,7 +173,7 @@ namespace dlmfd
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
       data.elliptic              = true;
       data.higher_order_elements = false;
-      data.smoother_sweeps       = 2;
+      data.smoother_sweeps       = 1; // Chebyshev degree 1: more, cheaper V-cycles (doc/benchmarks.md)
       data.aggregation_threshold = 0.02;
       // S = B M_L^-1 B^T is singular in a closed box, and ML's coarse solve
       // fails on a singular matrix. The AMG is therefore built on S + eps I,

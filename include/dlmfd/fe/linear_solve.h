@@ -33,7 +33,7 @@ namespace dlmfd
           data.constant_modes        = constant_modes;
           data.elliptic              = true;
           data.higher_order_elements = false;
-          data.smoother_sweeps       = 2;
+          data.smoother_sweeps       = 1; // Chebyshev degree 1: more, cheaper V-cycles (doc/benchmarks.md)
           data.aggregation_threshold = 0.02;
           amg.initialize(A, data);
         }
@@ -47,10 +47,11 @@ namespace dlmfd
       else
         jacobi.vmult(dst, src);
     }
-    /// Above this diffusion number nu dt / h^2 AMG pays off: on the cavity
-    /// one ML V-cycle (Chebyshev smoothing) costs 6.7 Jacobi-CG iterations,
-    /// and the two cost the same per solve at 18.6 (doc/benchmarks.md).
-    static constexpr double amg_threshold = 16.;
+    /// Above this diffusion number nu dt / h^2 AMG pays off: Jacobi-CG
+    /// needs about 12.5 sqrt(nu dt / h^2) iterations, AMG-CG 9 to 11, each
+    /// a V-cycle that costs 4.3 Jacobi-CG iterations; the two cost the same
+    /// per solve at about 12 (the cavity, doc/benchmarks.md).
+    static constexpr double amg_threshold = 12.;
 
   private:
     bool                                        use_amg = false;
