@@ -51,6 +51,12 @@ int main(int argc, char **argv)
       const double     nu_cold   = -s.last.at("Nu_right");
       const double     reference = reference_nusselt(ra);
       const double     error     = (nu_hot - reference) / reference;
+      // div u* = -dt r / |K| for the residual r of (55), and CG stops at
+      // |r| <= tol |u#| h^(dim-1) / dt: max |div u| <= tol |u#| / h, with
+      // |u#| ~ sqrt(2 E_kin) / h for the nodal values (1.2e-5 at Ra = 1e5)
+      const double h                = 1. / p.geometry.cells_per_unit_length;
+      const double divergence_bound =
+        p.solvers.pressure_tolerance * std::sqrt(2. * s.last.at("kinetic_energy")) / (h * h);
       out << "Ra = " << dlmfd_tests::digits(ra, 3) << ", h = 1/" << p.geometry.cells_per_unit_length
           << ": steady " << dlmfd_tests::yes_no(s.steady) << ", Nu_hot = " << dlmfd_tests::digits(nu_hot, 4)
           << " (de Vahl Davis " << reference << ", error " << dlmfd_tests::digits(100 * error, 2)
@@ -59,6 +65,7 @@ int main(int argc, char **argv)
           << dlmfd_tests::yes_no(std::abs(nu_hot - nu_cold) < 1e-4 * nu_hot)
           << ", adiabatic walls |Nu| < 1e-8: "
           << dlmfd_tests::yes_no(std::abs(s.last.at("Nu_bottom")) < 1e-8 && std::abs(s.last.at("Nu_top")) < 1e-8)
-          << ", max |div u| < 1e-6: " << dlmfd_tests::yes_no(s.last.at("max_div_u") < 1e-6) << std::endl;
+          << ", max |div u| within the pressure solve's bound: "
+          << dlmfd_tests::yes_no(s.last.at("max_div_u") < divergence_bound) << std::endl;
     }
 }
