@@ -119,12 +119,9 @@ namespace dlmfd
       const CellMatrices local = cell_matrices(dof_u, quadrature, mass_quadrature<dim>(parameters.fe.mass_matrix));
       local_mass      = local.mass;
       local_stiffness = local.stiffness;
+      local_viscous   = local.step_matrix(dt, 0.5 * nu);
     }
     const unsigned int n = fe_u.n_dofs_per_cell();
-    local_viscous.reinit(n, n);
-    for (unsigned int i = 0; i < n; ++i)
-      for (unsigned int j = 0; j < n; ++j)
-        local_viscous(i, j) = local_mass(i, j) / dt + 0.5 * nu * local_stiffness(i, j);
     // G_i = int div phi_i: the Q1-P0 gradient (B^T) of the cell
     local_gradient.reinit(n, 1);
     {

@@ -83,13 +83,9 @@ namespace dlmfd
                                                mass_quadrature<dim>(parameters.fe.mass_matrix));
       local_mass      = local.mass;
       local_stiffness = local.stiffness;
+      local_system    = local.step_matrix(dt, theta * kappa);
     }
-    const unsigned int n = fe.n_dofs_per_cell();
-    local_system.reinit(n, n);
-    for (unsigned int i = 0; i < n; ++i)
-      for (unsigned int j = 0; j < n; ++j)
-        local_system(i, j) = local_mass(i, j) / dt + theta * kappa * local_stiffness(i, j);
-    std::vector<types::global_dof_index> dofs(n);
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto &cell : dof_T.active_cell_iterators())
       if (cell->is_locally_owned())
         {

@@ -17,6 +17,17 @@ namespace dlmfd
   {
     FullMatrix<double> mass;      // int phi_i . phi_j, with the mass quadrature
     FullMatrix<double> stiffness; // int grad phi_i : grad phi_j, with the cell quadrature
+
+    /// M/dt + diffusion A: the implicit part of a Crank-Nicolson diffusion
+    /// step (the velocity's M/dt + nu A/2, the temperature's M/dt + theta kappa A).
+    FullMatrix<double> step_matrix(const double dt, const double diffusion) const
+    {
+      FullMatrix<double> K(mass.m(), mass.n());
+      for (unsigned int i = 0; i < mass.m(); ++i)
+        for (unsigned int j = 0; j < mass.n(); ++j)
+          K(i, j) = mass(i, j) / dt + diffusion * stiffness(i, j);
+      return K;
+    }
   };
 
   /// The local mass and stiffness of the first owned cell of @p dofs (an
