@@ -270,24 +270,21 @@ namespace dlmfd
     FEValues<dim>         fe_points(fe_u, quadrature, update_quadrature_points);
     const unsigned int               n   = fe_u.n_dofs_per_cell();
     const unsigned int               n_q = quadrature.size();
-    if (velocity_cells->n_cells() == 0)
-      {
-        viscous_rhs.compress(VectorOperation::add);
-        return add_pressure_acceleration();
-      }
     if (!temperature_cells || &temperature_cells->dof_handler() != temperature.dof_handler)
       temperature_cells = std::make_unique<CellDofTable<dim>>(*temperature.dof_handler, *temperature.current);
-    {
-      const auto first = first_owned_cell(dof_u);
-      fe_values.reinit(first);
-      fe_values_T.reinit(typename DoFHandler<dim>::active_cell_iterator(&mesh.triangulation(), first->level(),
-                                                                       first->index(), temperature.dof_handler));
-    }
+    // (the layout checks are collective: every rank, with cells or not)
     const double *u_n_array   = velocity_cells->values_of(u_current);
     const double *u_nm1_array = velocity_cells->values_of(u_previous);
     const double *T_n_array   = temperature_cells->values_of(*temperature.current);
     const double *T_nm1_array = temperature_cells->values_of(*temperature.previous);
     double       *rhs_array   = velocity_cells->owned_values_of(viscous_rhs);
+    if (velocity_cells->n_cells() > 0)
+      {
+        const auto first = first_owned_cell(dof_u);
+        fe_values.reinit(first);
+        fe_values_T.reinit(typename DoFHandler<dim>::active_cell_iterator(&mesh.triangulation(), first->level(),
+                                                                         first->index(), temperature.dof_handler));
+      }
 
     std::vector<Tensor<1, dim>> u_n(n_q), u_nm1(n_q);
     std::vector<Tensor<2, dim>> grad_u_n(n_q), grad_u_nm1(n_q);

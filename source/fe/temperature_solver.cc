@@ -162,26 +162,22 @@ namespace dlmfd
     FEValues<dim>         fe_values(fe, quadrature, update_values | update_gradients | update_JxW_values);
     FEValues<dim>         fe_values_u(velocity.dof_handler->get_fe(), quadrature, update_values);
     FEValues<dim>         fe_points(fe, quadrature, update_quadrature_points);
-    if (temperature_cells->n_cells() == 0)
-      {
-        rhs.compress(VectorOperation::add);
-        rhs_unconstrained.compress(VectorOperation::add);
-        return;
-      }
     if (!velocity_cells || &velocity_cells->dof_handler() != velocity.dof_handler)
       velocity_cells = std::make_unique<CellDofTable<dim>>(*velocity.dof_handler, *velocity.current);
-    {
-      const auto first = first_owned_cell(dof_T);
-      fe_values.reinit(first);
-      fe_values_u.reinit(typename DoFHandler<dim>::active_cell_iterator(&mesh.triangulation(), first->level(),
-                                                                       first->index(), velocity.dof_handler));
-    }
+    // (the layout checks are collective: every rank, with cells or not)
     const double *u_n_array   = velocity_cells->values_of(*velocity.current);
     const double *u_nm1_array = velocity_cells->values_of(*velocity.previous);
     const double *T_n_array   = temperature_cells->values_of(T_current);
     const double *T_nm1_array = temperature_cells->values_of(T_previous);
     double       *rhs_array   = temperature_cells->owned_values_of(rhs);
     double       *rhs_unconstrained_array = temperature_cells->owned_values_of(rhs_unconstrained);
+    if (temperature_cells->n_cells() > 0)
+      {
+        const auto first = first_owned_cell(dof_T);
+        fe_values.reinit(first);
+        fe_values_u.reinit(typename DoFHandler<dim>::active_cell_iterator(&mesh.triangulation(), first->level(),
+                                                                         first->index(), velocity.dof_handler));
+      }
 
     const unsigned int               n   = fe.n_dofs_per_cell();
     const unsigned int               n_q = quadrature.size();

@@ -29,16 +29,16 @@ namespace dlmfd
 {
   using namespace dealii;
 
-  /// The first locally owned active cell (the reference for the shape
-  /// values of a uniform mesh); the caller makes sure there is one.
+  /// The first locally owned active cell: the reference for the shape
+  /// values and local matrices of a uniform mesh. A rank that owns no cell
+  /// gets the first active cell it knows (every cell is a translate of it).
   template <int dim>
   typename DoFHandler<dim>::active_cell_iterator first_owned_cell(const DoFHandler<dim> &dof_handler)
   {
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         return cell;
-    AssertThrow(false, ExcMessage("first_owned_cell: this rank owns no cell"));
-    return dof_handler.end();
+    return dof_handler.begin_active();
   }
 
   template <int dim>
