@@ -47,10 +47,10 @@ namespace dlmfd
       else
         jacobi.vmult(dst, src);
     }
-    /// Above this diffusion number nu dt / h^2 AMG pays off: Jacobi-CG
-    /// needs about 12.5 sqrt(nu dt / h^2) iterations, AMG-CG 9 to 11, each
-    /// a V-cycle that costs 4.3 Jacobi-CG iterations; the two cost the same
-    /// per solve at about 12 (the cavity, doc/benchmarks.md).
+    /// Above this diffusion number nu dt / h^2 AMG pays off: the Jacobi-CG
+    /// iterations grow like its square root, the AMG-CG ones hardly, and one
+    /// V-cycle costs a few Jacobi-CG iterations (the crossover measured in
+    /// doc/benchmarks.md and explained in doc/method.md).
     static constexpr double amg_threshold = 12.;
 
   private:
