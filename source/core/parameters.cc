@@ -440,6 +440,12 @@ namespace dlmfd
                       "paper's collocation-point-like scheme: T_s = T_f at the mesh nodes) or gauss "
                       "(T_s = T_f in the L2 sense; stabler for the simple scheme, whose explicit "
                       "multiplier the trapezoidal rule concentrates on single fluid nodes).");
+    prm.declare_entry("solid multiplier preconditioner", "particle", Patterns::Selection("particle|jacobi"),
+                      "Preconditioner of the coupled scheme's Uzawa CG on lambda_T: particle (the "
+                      "Schur complement of the particles alone, the fictitious fluid inside them "
+                      "on the solid mesh and no fluid outside, factorised once; iterations nearly "
+                      "independent of h) or jacobi (the diagonal, with the fluid operator as M_L/dt; "
+                      "iterations grow like 1/h).");
     prm.declare_entry("multiplier quadrature", "trapezoidal", Patterns::Selection("trapezoidal|gauss"),
                       "Rule on the Lagrangian meshes for the coupling integrals: trapezoidal (the "
                       "mesh vertices: the paper's collocation-point-like scheme) or gauss.");
@@ -555,6 +561,9 @@ namespace dlmfd
     solid_element_size  = prm.get_double("solid element size");
     solid_quadrature    = prm.get("solid multiplier quadrature") == "trapezoidal" ? MultiplierQuadrature::trapezoidal :
                                                                                     MultiplierQuadrature::gauss;
+    solid_preconditioner = prm.get("solid multiplier preconditioner") == "particle" ?
+                             SolidMultiplierPreconditioner::particle :
+                             SolidMultiplierPreconditioner::jacobi;
     quadrature = prm.get("multiplier quadrature") == "trapezoidal" ? MultiplierQuadrature::trapezoidal :
                                                                      MultiplierQuadrature::gauss;
     surface_element_size = prm.get_double("surface element size");

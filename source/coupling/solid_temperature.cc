@@ -147,9 +147,23 @@ namespace dlmfd
     if (!coupling_mass_is_diagonal)
       coupling_mass_solver.initialize(coupling_mass);
 
-    if (pp.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled)
+    if (pp.solid_scheme != ParticleParameters::SolidTemperatureScheme::coupled)
+      return;
+    solid_solver.initialize(solid_system); // once: S_s moves with the particle unchanged
+    if (pp.solid_preconditioner == ParticleParameters::SolidMultiplierPreconditioner::particle)
       {
-        solid_solver.initialize(solid_system); // once: S_s moves with the particle unchanged
+        // S_N and S_N + S_s for P^-1 = D^-1 S_s (S_N + S_s)^-1 S_N D^-1
+        fluid_on_disk.reinit(pattern);
+        fluid_on_disk.copy_from(mass);
+        fluid_on_disk *= 1. / dt;
+        fluid_on_disk.add(parameters.fe.temperature_theta / parameters.physics.peclet, stiffness);
+        SparseMatrix<double> particle_system(pattern);
+        particle_system.copy_from(fluid_on_disk);
+        particle_system.add(1., solid_system);
+        particle_solver.initialize(particle_system);
+      }
+    else
+      {
         // diag(D S_s^-1 D), the solid part of the Schur complement's diagonal
         solid_schur_diagonal.reinit(n);
         Vector<double> column(n), response(n);
@@ -168,7 +182,8 @@ namespace dlmfd
   {
     disk.move(particles);
     C = std::make_unique<CouplingOperator>(disk, *field.dof_handler, *field.constraints, locator, comm);
-    if (parameters.particles.solid_scheme != ParticleParameters::SolidTemperatureScheme::coupled)
+    if (parameters.particles.solid_scheme != ParticleParameters::SolidTemperatureScheme::coupled ||
+        parameters.particles.solid_preconditioner != ParticleParameters::SolidMultiplierPreconditioner::jacobi)
       return;
     // Jacobi for the Schur complement C^T S_f^-1 C + D S_s^-1 D: the fluid
     // part with S_f ~ M_L/dt, the solid part exact (it does not move)
@@ -271,6 +286,23 @@ namespace dlmfd
     coupling_mass.vmult_add(Sp, response);
   }
 
+  void SolidTemperature::apply_preconditioner(const Vector<double> &v, Vector<double> &z) const
+  {
+    if (parameters.particles.solid_preconditioner == ParticleParameters::SolidMultiplierPreconditioner::jacobi)
+      {
+        z = v;
+        z.scale(inverse_schur_diagonal);
+        return;
+      }
+    // z = D^-1 S_s (S_N + S_s)^-1 S_N D^-1 v
+    Vector<double> x(v.size()), y(v.size());
+    apply_inverse_D(v, x);
+    fluid_on_disk.vmult(y, x);
+    particle_solver.vmult(x, y);
+    solid_system.vmult(y, x);
+    apply_inverse_D(y, z);
+  }
+
   double SolidTemperature::inner_tolerance() const
   {
     // the fluid solves inside the Uzawa iteration, well below its tolerance
@@ -303,13 +335,12 @@ namespace dlmfd
     const auto schur  = multiplier_operator(n, [&](Vector<double> &Sp, const Vector<double> &p) {
       apply_schur(p, Sp, time);
     });
-    const auto jacobi = multiplier_operator(n, [&](Vector<double> &z, const Vector<double> &v) {
-      z = v;
-      z.scale(inverse_schur_diagonal);
+    const auto preconditioner = multiplier_operator(n, [&](Vector<double> &z, const Vector<double> &v) {
+      apply_preconditioner(v, z);
     });
     Vector<double>     dlambda(n);
     const unsigned int iterations =
-      uzawa_cg(schur, jacobi, dlambda, r, target, pp.uzawa_max_iterations, [&](const unsigned int k, const double res) {
+      uzawa_cg(schur, preconditioner, dlambda, r, target, pp.uzawa_max_iterations, [&](const unsigned int k, const double res) {
         char m[256];
         std::snprintf(m, sizeof(m),
                       "Uzawa iteration of the coupled solid temperature (63)-(65) did not converge in %u "

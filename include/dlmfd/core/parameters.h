@@ -267,6 +267,12 @@ namespace dlmfd
       coupled, // (63)-(65): lambda_T^{n+1} implicit, Uzawa CG
       simple   // (66)-(67): lambda_T explicit
     };
+    /// The preconditioner of the coupled scheme's Uzawa CG on lambda_T.
+    enum class SolidMultiplierPreconditioner
+    {
+      particle, // the Schur complement of the particles alone, factorised once
+      jacobi    // the diagonal, with the fluid's S_f ~ M_L/dt
+    };
     enum class MultiplierQuadrature
     {
       trapezoidal, // vertices of the Lagrangian mesh: the collocation-point-like scheme
@@ -293,6 +299,7 @@ namespace dlmfd
     double                solid_heat_source       = 0.; // Q_s of (41), dimensionless
     double                solid_element_size      = 2.; // of the solid-temperature disk mesh, in h
     MultiplierQuadrature  solid_quadrature        = MultiplierQuadrature::trapezoidal; // for lambda_T
+    SolidMultiplierPreconditioner solid_preconditioner = SolidMultiplierPreconditioner::particle;
     /// rho_r c_pr - 1 and k_r - 1: the solid's excess over the fictitious fluid in (64).
     double excess_heat_capacity() const { return density_ratio * heat_capacity_ratio - 1.; }
     double excess_conductivity() const { return conductivity_ratio - 1.; }

@@ -24,6 +24,18 @@
 //   leaves the Schur problem (C^T S_f^-1 C + D S_s^-1 D) lambda = ..., SPD
 //   when S_s is (rho_r c_pr > 1, k_r >= 1), solved by Uzawa CG: one fluid
 //   solve (CG) and one solid solve (the factorisation) per iteration.
+//   Preconditioner (`solid multiplier preconditioner = particle`): the same
+//   Schur complement for the particles alone, with the fictitious fluid
+//   inside each one on its disk mesh, S_N = M_s/dt + theta/Pe A_s, and no
+//   fluid outside:
+//     P = D S_N^-1 D + D S_s^-1 D,  P^-1 = D^-1 S_s (S_N + S_s)^-1 S_N D^-1,
+//   S_N + S_s = rho_r c_pr M_s/dt + theta k_r/Pe A_s being the whole
+//   particle's operator. C^T S_f^-1 C and D S_N^-1 D agree for the
+//   multiplier's fine modes (diffusion-dominated, local) and its smooth
+//   ones up to the heat that leaves the disk in one step, so P^-1 S is
+//   bounded independently of h, where the diagonal (jacobi: S_f ~ M_L/dt)
+//   misses the fine modes' A^-1 and leaves a condition number ~ dt/(Pe h^2).
+//   P moves with the particle unchanged: factorised once.
 // - simple, (66)-(67): the fluid step with lambda_T^n, then T_s^{n+1} = T_f^{n+1}
 //   at the coupling points (D T_s = C^T T_f), then lambda_T^{n+1} from (64).
 //   Stable for small |rho_r c_pr - 1| only: the amplification factor of the
@@ -138,6 +150,9 @@ namespace dlmfd
     /// Stops the simple scheme when lambda_T oscillates from step to step
     /// with a growing amplitude (an instability the estimate does not see).
     void check_simple_scheme_oscillation(const Vector<double> &change, double time);
+    /// z = P^-1 v: the coupled scheme's preconditioner (the particles alone
+    /// or the diagonal, `solid multiplier preconditioner`).
+    void apply_preconditioner(const Vector<double> &v, Vector<double> &z) const;
     /// v = C^T M_L^-1 C w (w a multiplier vector).
     void apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const;
 
@@ -152,7 +167,9 @@ namespace dlmfd
 
     SparsityPattern      pattern;
     SparseMatrix<double> mass, stiffness, solid_system, coupling_mass; // M_s, A_s, S_s, D
+    SparseMatrix<double> fluid_on_disk; // S_N = M_s/dt + theta/Pe A_s: the fictitious fluid in the particles
     SparseDirectUMFPACK  solid_solver, coupling_mass_solver;
+    SparseDirectUMFPACK  particle_solver; // (S_N + S_s)^-1 for the preconditioner
     bool                 coupling_mass_is_diagonal = false;
     Vector<double>       coupling_mass_diagonal;
     Vector<double>       solid_schur_diagonal; // diag(D S_s^-1 D)
