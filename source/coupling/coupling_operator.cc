@@ -11,18 +11,43 @@ namespace dlmfd
   {
     /// The entries sorted by (fluid DoF, multiplier DoF), the values of equal
     /// pairs summed in the order of the points (a stable sort: the sums do
-    /// not depend on how the points were found).
-    std::vector<CouplingOperator::Entry> merge_duplicates(std::vector<CouplingOperator::Entry> entries)
+    /// not depend on how the points were found). A counting sort by fluid
+    /// DoF (stable, linear in the entries; a comparison sort of the millions
+    /// of entries of 800 particles took 0.23 s per coupling), then each fluid
+    /// DoF's few entries by multiplier DoF.
+    std::vector<CouplingOperator::Entry> merge_duplicates(const std::vector<CouplingOperator::Entry> &entries)
     {
-      std::stable_sort(entries.begin(), entries.end(), [](const auto &a, const auto &b) {
-        return a.fluid_dof < b.fluid_dof || (a.fluid_dof == b.fluid_dof && a.multiplier_dof < b.multiplier_dof);
-      });
-      std::vector<CouplingOperator::Entry> merged;
+      if (entries.empty())
+        return {};
+      types::global_dof_index lowest = entries[0].fluid_dof, highest = lowest;
       for (const auto &e : entries)
-        if (!merged.empty() && merged.back().fluid_dof == e.fluid_dof && merged.back().multiplier_dof == e.multiplier_dof)
-          merged.back().value += e.value;
-        else
-          merged.push_back(e);
+        {
+          lowest  = std::min(lowest, e.fluid_dof);
+          highest = std::max(highest, e.fluid_dof);
+        }
+      std::vector<std::size_t> start(highest - lowest + 2, 0);
+      for (const auto &e : entries)
+        ++start[e.fluid_dof - lowest + 1];
+      for (std::size_t k = 1; k < start.size(); ++k)
+        start[k] += start[k - 1];
+      std::vector<CouplingOperator::Entry> sorted(entries.size());
+      {
+        std::vector<std::size_t> next(start.begin(), start.end() - 1);
+        for (const auto &e : entries)
+          sorted[next[e.fluid_dof - lowest]++] = e;
+      }
+      std::vector<CouplingOperator::Entry> merged;
+      merged.reserve(entries.size() / 2);
+      for (std::size_t row = 0; row + 1 < start.size(); ++row)
+        {
+          const auto first = sorted.begin() + start[row], last = sorted.begin() + start[row + 1];
+          std::stable_sort(first, last, [](const auto &a, const auto &b) { return a.multiplier_dof < b.multiplier_dof; });
+          for (auto e = first; e != last; ++e)
+            if (e != first && (e - 1)->multiplier_dof == e->multiplier_dof)
+              merged.back().value += e->value;
+            else
+              merged.push_back(*e);
+        }
       return merged;
     }
   } // namespace
@@ -57,6 +82,11 @@ namespace dlmfd
       n_particles = std::max(n_particles, p + 1);
     local_points.assign(n_particles, 0);
     auto locate_scope = std::make_unique<ProfileScope>("coupling: locate the points, entries per point");
+    // at most one entry per multiplier shape and fluid base shape of a point
+    // (without the periodic copies): reserved, not grown by doubling
+    const std::size_t most_entries = points.shapes.size() * base.n_dofs_per_cell();
+    per_point.reserve(most_entries);
+    condensed_per_point.reserve(most_entries);
     for (unsigned int q = 0; q < points.size(); ++q)
       {
         const double w = points.weight[q];
@@ -99,7 +129,7 @@ namespace dlmfd
     locate_scope.reset();
     const ProfileScope merge_scope("coupling: sort and merge the entries");
     plain     = merge_duplicates(per_point);
-    condensed = merge_duplicates(std::move(condensed_per_point));
+    condensed = merge_duplicates(condensed_per_point);
     for (const auto &e : condensed)
       spread_rows.push_back(e.fluid_dof);
     spread_values.resize(condensed.size());

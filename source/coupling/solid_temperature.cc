@@ -1,5 +1,6 @@
 #include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/core/profile.h>
 #include <dlmfd/coupling/solid_temperature.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -275,10 +276,17 @@ namespace dlmfd
     // S p = C^T S_f^-1 C p + D S_s^-1 D p
     const unsigned int n = p.size();
     Vector<double>     scratch(n), response(n);
-    force = 0.;
-    C->spread(p, force);
-    chi = 0.;
-    fluid.solve_homogeneous(force, chi, inner_tolerance(), time);
+    {
+      const ProfileScope scope("solid temperature: spread C p");
+      force = 0.;
+      C->spread(p, force);
+      chi = 0.;
+    }
+    {
+      const ProfileScope scope("solid temperature: fluid response S_f^-1 C p");
+      fluid.solve_homogeneous(force, chi, inner_tolerance(), time);
+    }
+    const ProfileScope scope("solid temperature: sample C^T, solid response");
     ghosted_scratch = chi;
     C->sample(ghosted_scratch, Sp);
     coupling_mass.vmult(scratch, p);
