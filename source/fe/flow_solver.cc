@@ -58,6 +58,7 @@ namespace dlmfd
     pressure_acceleration.reinit(owned_u, comm);
     u_owned.reinit(owned_u, comm);
     velocity_cells = std::make_unique<CellDofTable<dim>>(dof_u, u_current, &viscous_rhs, &constraints_u);
+    velocity_exchange = std::make_unique<FieldExchange>(constraints_u, owned_u, relevant_u, comm);
     rhs_p.reinit(owned_p, comm);
     p_current.reinit(owned_p, comm);
     p_new.reinit(owned_p, comm);
@@ -395,7 +396,7 @@ namespace dlmfd
       velocity_iterations = solve_cg(viscous_matrix, u_sharp, viscous_rhs, viscous_preconditioner,
                                      sp.velocity_tolerance, sp.max_iterations, "viscous step", time);
     }
-    constraints_u.distribute(u_sharp);
+    velocity_exchange->distribute(u_sharp);
 
     // (55): B M_L^-1 B^T phi = -B u# / dt, null vectors filtered
     divergence.vmult(rhs_p, u_sharp);
@@ -414,8 +415,8 @@ namespace dlmfd
     gradient.vmult(correction, phi);
     correction.scale(inverse_lumped_mass);
     u_sharp.add(dt, correction);
-    constraints_u.distribute(u_sharp);
-    u_new = u_sharp;
+    velocity_exchange->distribute(u_sharp);
+    velocity_exchange->update_ghosts(u_sharp, u_new);
 
     // (57)
     p_new = p_current;

@@ -50,6 +50,8 @@ namespace dlmfd
     source_scratch.reinit(owned, comm);
     T_guess.reinit(owned, comm);
     temperature_cells = std::make_unique<CellDofTable<dim>>(dof_T, T_current, &rhs, &constraints_T);
+    temperature_exchange = std::make_unique<FieldExchange>(constraints_T, owned, relevant, comm);
+    homogeneous_exchange = std::make_unique<FieldExchange>(constraints_T_hom, owned, relevant, comm);
 
     wall_dofs = wall_flux_dofs(dof_T, mesh, parameters.boundary);
   }
@@ -278,8 +280,8 @@ namespace dlmfd
       iterations = solve_cg(system_matrix, T, rhs, preconditioner, parameters.solvers.temperature_tolerance,
                             parameters.solvers.max_iterations, "temperature step", time);
     }
-    constraints_T.distribute(T);
-    T_new = T;
+    temperature_exchange->distribute(T);
+    temperature_exchange->update_ghosts(T, T_new);
   }
 
   template <int dim>
@@ -291,7 +293,7 @@ namespace dlmfd
     // zero there, so x is zero on the walls; periodic copies by distribute
     const unsigned int it = solve_cg(system_matrix, x, f, preconditioner, relative_tolerance,
                                      parameters.solvers.max_iterations, "temperature response (63)", time);
-    constraints_T_hom.distribute(x);
+    homogeneous_exchange->distribute(x);
     return it;
   }
 

@@ -7,22 +7,15 @@
 // scaled by the inverse lumped mass, the periodic copies set from their
 // masters, and the ghost entries exchanged.
 //
-// Why a class. AffineConstraints::distribute() on a distributed vector
-// builds a ghosted copy of the whole vector per call, and an assignment
-// between the owned and the ghosted layouts plans its exchange per call;
-// on several ranks both cost far more than the correction itself
-// (doc/benchmarks.md, the profile of the many-particle case). Here both
-// exchanges (the masters of this rank's periodic copies, and owned ->
-// ghosted) are planned once per field, and the copies are set from a list
-// made once.
+// The exchanges (the masters of this rank's periodic copies, and owned ->
+// ghosted) are planned once per field (FieldExchange: deal.II's
+// distribute() and an assignment between the layouts plan theirs at every
+// call, which on several ranks cost far more than the correction itself).
 #pragma once
 
 #include <dlmfd/coupling/coupling_operator.h>
+#include <dlmfd/mesh/field_exchange.h>
 #include <dlmfd/mesh/fluid_field.h>
-
-#include <Epetra_Import.h>
-#include <Epetra_Map.h>
-#include <Epetra_Vector.h>
 
 #include <memory>
 #include <vector>
@@ -47,18 +40,6 @@ namespace dlmfd
   private:
     FluidField<2>                 field;
     TrilinosWrappers::MPI::Vector owned, ghosted;
-    std::unique_ptr<Epetra_Import> owned_to_ghosted;
-
-    // this rank's constrained DoFs (local index in the owned vector) with
-    // their masters (index into master_values) and weights
-    struct Copy
-    {
-      int                                 local;
-      std::vector<std::pair<int, double>> masters;
-    };
-    std::vector<Copy>              copies;
-    std::unique_ptr<Epetra_Map>    master_map;
-    std::unique_ptr<Epetra_Vector> master_values;
-    std::unique_ptr<Epetra_Import> owned_to_masters;
+    std::unique_ptr<FieldExchange> exchange; // the homogeneous constraints and the ghosts
   };
 } // namespace dlmfd

@@ -21,6 +21,7 @@
 #include <dlmfd/fe/cell_dof_table.h>
 #include <dlmfd/fe/linear_solve.h>
 #include <dlmfd/mesh/cell_shift.h>
+#include <dlmfd/mesh/field_exchange.h>
 #include <dlmfd/mesh/field_levels.h>
 
 #include <deal.II/base/function_parser.h>
@@ -165,6 +166,7 @@ namespace dlmfd
     std::unique_ptr<CellDofTable<dim>> velocity_cells, temperature_cells;
 
     std::unique_ptr<CellShift<dim>> velocity_shift, pressure_shift;
+    std::unique_ptr<FieldExchange>  velocity_exchange; // constraints_u and the ghosts of u, planned once
     unsigned int velocity_iterations = 0;
     unsigned int pressure_iterations = 0;
   };

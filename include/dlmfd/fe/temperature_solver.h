@@ -15,6 +15,7 @@
 
 #include <dlmfd/core/discretisation.h>
 #include <dlmfd/core/parameters.h>
+#include <dlmfd/mesh/field_exchange.h>
 #include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/mesh/fluid_field.h>
 #include <dlmfd/mesh/fluid_mesh.h>
@@ -126,6 +127,8 @@ namespace dlmfd
     IndexSet        owned, relevant;
 
     AffineConstraints<double>      constraints_T, constraints_T_hom;
+    // the constraints (inhomogeneous, homogeneous) and the ghosts of T, planned once
+    std::unique_ptr<FieldExchange> temperature_exchange, homogeneous_exchange;
     TrilinosWrappers::MPI::Vector  inverse_lumped_mass; // 0 on constrained DoFs
     TrilinosWrappers::SparseMatrix mass, stiffness, system_matrix;
     DiffusionPreconditioner        preconditioner;
