@@ -6,14 +6,16 @@ without VTK) and the particles' positions and radii in particles.csv at that
 step. Particles that cross a periodic side are drawn at both ends.
 
 usage: doc/plot_isotherms.py RUN_DIR [--step N] [--levels 16] [--out FILE.png]
-                             [--title TEXT] [--field temperature] [--compare EXPR]
+                             [--title TEXT] [--field temperature] [--compare EXPR] [--arrows [N]]
 
 --step defaults to the last step in fluid.pvd; --field takes a point field of
 the VTU (temperature, pressure, vorticity, or a component: velocity:0).
 --compare EXPR (a Python
 expression in x and y, e.g. "y") prints the largest difference between the
 field and EXPR at the VTU points and exits with 1 if it exceeds 1e-5 times
-the field's range: a check of the reader (tests/cli)."""
+the field's range: a check of the reader (tests/cli). --arrows draws the
+velocity as arrows on an N x N grid over the box (default 32), interpolated
+from the VTU (the paper's Fig. 19a)."""
 import argparse, base64, csv, math, os, re, struct, sys, zlib
 import xml.etree.ElementTree as ET
 
@@ -71,6 +73,7 @@ parser.add_argument("--out")
 parser.add_argument("--title")
 parser.add_argument("--field", default="temperature")
 parser.add_argument("--compare")
+parser.add_argument("--arrows", type=int, nargs="?", const=32, help="velocity arrows on an N x N grid")
 args = parser.parse_args()
 
 series = steps_of(args.run)
@@ -85,13 +88,20 @@ else:
     time, record = matches[0]
 step = int(re.search(r"_([0-9]+)\.pvtu$", record).group(1))
 pvtu = ET.parse(os.path.join(args.run, record)).getroot()
-points, quads, values = [], [], []
-for piece in pvtu.iter("Piece"):
-    p, q, v = read_piece(os.path.join(args.run, piece.get("Source")), args.field)
-    quads.append(q + sum(len(x) for x in points))
-    points.append(p)
-    values.append(v)
-points, quads, values = np.concatenate(points), np.concatenate(quads), np.concatenate(values).astype(float)
+
+
+def read_field(name):
+    """The points, the Q1 cells and the values of a point field over all pieces."""
+    points, quads, values = [], [], []
+    for piece in pvtu.iter("Piece"):
+        p, q, v = read_piece(os.path.join(args.run, piece.get("Source")), name)
+        quads.append(q + sum(len(x) for x in points))
+        points.append(p)
+        values.append(v)
+    return np.concatenate(points), np.concatenate(quads), np.concatenate(values).astype(float)
+
+
+points, quads, values = read_field(args.field)
 
 if args.compare:
     x, y = points[:, 0], points[:, 1]
@@ -110,6 +120,10 @@ y0, y1 = points[:, 1].min(), points[:, 1].max()
 fig, ax = plt.subplots(figsize=(7 * min(2.5, (x1 - x0) / (y1 - y0)) + 1.5, 7))
 contours = ax.tricontour(grid, values, levels=args.levels, colors="k", linewidths=0.7)
 ax.tricontourf(grid, values, levels=4 * args.levels, cmap="coolwarm", alpha=0.5)
+if args.arrows:
+    gx, gy = np.meshgrid(np.linspace(x0, x1, args.arrows + 2)[1:-1], np.linspace(y0, y1, args.arrows + 2)[1:-1])
+    u = [mtri.LinearTriInterpolator(grid, read_field("velocity:%d" % c)[2])(gx, gy) for c in (0, 1)]
+    ax.quiver(gx, gy, u[0], u[1], color="tab:green", width=0.0025)
 particles = os.path.join(args.run, "particles.csv")
 if os.path.exists(particles):
     for r in csv.DictReader(open(particles)):

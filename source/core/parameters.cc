@@ -502,6 +502,17 @@ namespace dlmfd
                       "Smallest gap between a random particle and a wall, in radii.");
     prm.declare_entry("seed", "1", Patterns::Integer(0), "Seed of the random placement.");
     prm.leave_subsection();
+    prm.enter_subsection("brownian motion");
+    prm.declare_entry("brownian model", "none", Patterns::Selection("none|particle force"),
+                      "none, or particle force = the paper's random force (88) on every free particle, "
+                      "F^B = sqrt(2 rho_r S_p K / (Re dt)) Psi, Psi a standard Gaussian per component, "
+                      "particle and step (velocity scale U_c from M U_c^2 = k_B T, (87)).");
+    prm.declare_entry("friction constant", "6", Patterns::Double(0.),
+                      "K of the friction coefficient xi = K eta of (86) (the paper: 6).");
+    prm.declare_entry("seed", "1", Patterns::Integer(0),
+                      "Seed of the random force: the numbers are a function of (seed, step, particle), the "
+                      "same on any number of ranks and after a restart.");
+    prm.leave_subsection();
     prm.leave_subsection();
   }
 
@@ -592,6 +603,12 @@ namespace dlmfd
     random.minimum_gap   = prm.get_double("minimum gap");
     random.wall_gap      = prm.get_double("wall gap");
     random.seed          = prm.get_integer("seed");
+    prm.leave_subsection();
+    prm.enter_subsection("brownian motion");
+    brownian.model             = prm.get("brownian model") == "particle force" ? BrownianParameters::Model::particle_force :
+                                                                                 BrownianParameters::Model::none;
+    brownian.friction_constant = prm.get_double("friction constant");
+    brownian.seed              = prm.get_integer("seed");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -750,6 +767,9 @@ namespace dlmfd
                       particles.excess_heat_capacity(), particles.excess_conductivity());
         fail({"particles"}, "solid temperature scheme", m);
       }
+    if (particles.brownian.model != BrownianParameters::Model::none &&
+        particles.motion != ParticleParameters::Motion::free)
+      fail({"particles", "brownian motion"}, "brownian model", "a random force needs free particles (motion = free)");
     if (particles.random.number > 0 && particles.random.area_fraction > 0.)
       fail({"particles", "random suspension"}, "area fraction",
            "give the number of particles or the area fraction of the random suspension, not both");

@@ -113,7 +113,7 @@ namespace dlmfd
     rigid->add_old_multiplier_force(f);
   }
 
-  void ParticleCoupling::enforce_rigidity(const double dt, const double time, const FieldLevels<2> &temperature)
+  void ParticleCoupling::enforce_rigidity(const unsigned int step, const double dt, const double time, const FieldLevels<2> &temperature)
   {
     if (!free_motion())
       {
@@ -162,7 +162,7 @@ namespace dlmfd
     bodies.motions = &rigid_motions;
     bodies.blocks  = &rigid_blocks;
     rigid_motions.apply_transpose(rigid->multiplier(), R_lambda);
-    motion.particle_equations(dt, R_lambda, T_integral, T_moment, bodies.mass_over_dt, bodies.rhs);
+    motion.particle_equations(step, dt, R_lambda, T_integral, T_moment, bodies.mass_over_dt, bodies.rhs);
     rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
     motion.set_velocities(bodies.velocity, dt);
     // (72): U^{n+1} from U* with the lubrication and repulsive forces

@@ -24,9 +24,11 @@ namespace dlmfd
       }
     linear_acceleration.assign(state.size(), Tensor<1, 2>());
     rotational_acceleration.assign(state.size(), 0.);
+    if (parameters.particles.brownian.model == BrownianParameters::Model::particle_force)
+      brownian.emplace(parameters.particles.brownian, parameters.physics.reynolds, parameters.particles.density_ratio);
   }
 
-  void ParticleMotion::particle_equations(const double dt, const Vector<double> &R_lambda,
+  void ParticleMotion::particle_equations(const unsigned int step, const double dt, const Vector<double> &R_lambda,
                                           const std::vector<double> &T_integral, const std::vector<double> &T_moment,
                                           Vector<double> &mass_over_dt, Vector<double> &rhs) const
   {
@@ -44,8 +46,9 @@ namespace dlmfd
         const double K[3]     = {excess * area, excess * area, excess * P.moment_of_inertia()};
         const double V[3]     = {P.velocity[0], P.velocity[1], P.angular_velocity};
         const double V_old[3] = {old_velocity[p][0], old_velocity[p][1], old_angular_velocity[p]};
-        const double F[3]     = {excess * area * phys.froude * g_hat[0] - beta * T_integral[p] * g_hat[0],
-                                 excess * area * phys.froude * g_hat[1] - beta * T_integral[p] * g_hat[1],
+        const Tensor<1, 2> F_B = brownian ? brownian->force(step, p, area, dt) : Tensor<1, 2>();
+        const double F[3]     = {excess * area * phys.froude * g_hat[0] - beta * T_integral[p] * g_hat[0] + F_B[0],
+                                 excess * area * phys.froude * g_hat[1] - beta * T_integral[p] * g_hat[1] + F_B[1],
                                  -beta * T_moment[p]};
         for (unsigned int k = 0; k < 3; ++k)
           {

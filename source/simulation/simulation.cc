@@ -372,7 +372,7 @@ namespace dlmfd
   }
 
   template <int dim>
-  void Simulation<dim>::fluid_step(const double time)
+  void Simulation<dim>::fluid_step(const unsigned int step, const double time)
   {
     {
       TimerOutput::Scope t(timers, "fluid step (54)-(57)");
@@ -386,7 +386,7 @@ namespace dlmfd
     if (coupling)
       {
         TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
-        coupling->enforce_rigidity(parameters.time.time_step, time, temperature_solver->levels());
+        coupling->enforce_rigidity(step, parameters.time.time_step, time, temperature_solver->levels());
       }
   }
 
@@ -519,7 +519,7 @@ namespace dlmfd
       {
         const double time = step * dt;
         temperature_step(time);
-        fluid_step(time);
+        fluid_step(step, time);
         const double residual = steady_residual(step, time);
         warn_on_courant_number(time);
         advance(time);

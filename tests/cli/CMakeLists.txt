@@ -12,6 +12,8 @@ dlmfd_cli_error_test(out_of_range "out_of_range.prm|Line <3>|time step|-0.5" ${_
 dlmfd_cli_error_test(wrong_type "wrong_type.prm|Line <2>|time step|fast" ${_dir}/wrong_type.prm)
 dlmfd_cli_error_test(inconsistent_mesh "inconsistent.prm:2|geometry/length|whole number" ${_dir}/inconsistent.prm)
 dlmfd_cli_error_test(unknown_subsection "unknown_subsection.prm|Line <1>|nonsense" ${_dir}/unknown_subsection.prm)
+dlmfd_cli_error_test(brownian_needs_free_particles "nanofluid.prm|particles/brownian motion/brownian model|needs free particles"
+  --set "particles/motion=fixed" ${_dir}/../../prm/nanofluid.prm)
 dlmfd_cli_error_test(bad_expression "sources/heat source|sin(x" ${_dir}/bad_expression.prm)
 dlmfd_cli_error_test(missing_file "no_such_file.prm|cannot open" ${_dir}/no_such_file.prm)
 dlmfd_cli_error_test(set_unknown_entry "--set|physics/Reynold number" --set "physics/Reynold number=3" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
@@ -107,6 +109,12 @@ set(_catalyst ${_settling})
 # a sheared periodic suspension of 10 particles whose collision forces act
 set(_suspension_prm ${_dir}/sheared_suspension_short.prm)
 set(_suspension)
+# 4 Brownian particles (prm/nanofluid.prm shrunk as tests/particles/brownian_short): the resumed
+# run must draw the same random forces (keyed on the step, no generator state in the checkpoint)
+set(_nanofluid_prm ${_dir}/../../prm/nanofluid.prm)
+set(_nanofluid --set "geometry/length=8" --set "geometry/height=8" --set "geometry/cells per unit length=8"
+  --set "particles/random suspension/number of particles=4" --set "boundary conditions/top/wall temperature=8"
+  --set "time/time step=0.001" --set "time/output interval=10")
 set(_tight_solvers --set "linear solvers/velocity tolerance=1e-13" --set "linear solvers/pressure tolerance=1e-12"
   --set "linear solvers/temperature tolerance=1e-13")
 macro(dlmfd_restart_test name np case t_half t_end)
@@ -123,6 +131,8 @@ dlmfd_restart_test(catalyst_coupled_2_ranks 2 catalyst 0.1 0.2)
 dlmfd_restart_test(fd_cavity 1 cavity 0.01 0.02 --set "discretisation=finite difference" --set "output/write vtu=false")
 dlmfd_restart_test(suspension 1 suspension 0.1 0.2)
 dlmfd_restart_test(suspension_2_ranks 2 suspension 0.1 0.2)
+dlmfd_restart_test(brownian 1 nanofluid 0.05 0.1)
+dlmfd_restart_test(brownian_2_ranks 2 nanofluid 0.05 0.1)
 # written on 1 rank, resumed on 2: the mesh is repartitioned on loading. Against the
 # uninterrupted 1-rank run the difference is the 2-rank round-off of the solvers, not
 # the restart; in the suspension its smallest particle forces carry most of it

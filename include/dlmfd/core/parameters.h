@@ -235,6 +235,20 @@ namespace dlmfd
     unsigned int seed          = 1;
   };
 
+  /// Brownian motion of the free particles (Section 4.3.2,
+  /// particles/brownian_force.h).
+  struct BrownianParameters
+  {
+    enum class Model
+    {
+      none,
+      particle_force // the paper's random force (86)-(88) on each particle
+    };
+    Model        model             = Model::none;
+    double       friction_constant = 6.; // K of the friction coefficient xi = K eta in (86)
+    unsigned int seed              = 1;  // the random numbers are keyed on (seed, step, particle)
+  };
+
   struct ParticleParameters
   {
     enum class Motion
@@ -307,6 +321,7 @@ namespace dlmfd
     unsigned int          uzawa_max_iterations = 200;
     CollisionParameters        collisions;
     RandomSuspensionParameters random;
+    BrownianParameters         brownian;
 
     static void declare_parameters(ParameterHandler &prm);
     /// Reads the entries and the particle file (if any); relative particle

@@ -56,8 +56,8 @@ namespace dlmfd
     /// (51)-(53): u^{n+1} from u* with u = U + omega x r in the particles,
     /// and U*, omega* of the free particles (52), whose buoyancy uses the
     /// temperature levels n and n-1; then the short-range forces (72) give
-    /// U^{n+1}, omega^{n+1}.
-    void enforce_rigidity(double dt, double time, const FieldLevels<2> &temperature);
+    /// U^{n+1}, omega^{n+1}. @p step keys the random force (88) if any.
+    void enforce_rigidity(unsigned int step, double dt, double time, const FieldLevels<2> &temperature);
     /// X^{n+1} = X^n + dt (U^n + U^{n+1})/2 (and the orientation alike);
     /// re-locates the multiplier points. Throws RunError if a particle
     /// moved more than one cell, left the box or overlaps another one

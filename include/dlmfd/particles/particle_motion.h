@@ -8,10 +8,12 @@
 
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/core/state_archive.h>
+#include <dlmfd/particles/brownian_force.h>
 #include <dlmfd/particles/particle.h>
 
 #include <deal.II/lac/vector.h>
 
+#include <optional>
 #include <vector>
 
 namespace dlmfd
@@ -26,16 +28,17 @@ namespace dlmfd
     const std::vector<Particle> &particles() const { return state; }
     bool free() const { return parameters.particles.motion == ParticleParameters::Motion::free; }
 
-    /// (52) of every free particle, K (V^{n+1} - V^n)/dt = F - R^T lambda^{n+1},
+    /// (52) of every free particle in step @p step, K (V^{n+1} - V^n)/dt = F - R^T lambda^{n+1},
     /// as the multiplier sub-problem takes it: K/dt (3 per particle) and
-    /// F - R^T lambda^n + K V^n/dt. F: gravity on the excess mass and the
+    /// F - R^T lambda^n + K V^n/dt. F: gravity on the excess mass, the
     /// buoyancy -beta (int_P T, int_P T g.(e_z x r)) of the temperature at
-    /// t^{n+1/2}. A light particle (K < 0) takes its negative excess inertia
+    /// t^{n+1/2}, and the random force F^B (88) of the step if the
+    /// Brownian model is the particle force. A light particle (K < 0) takes its negative excess inertia
     /// with the last step's acceleration (V^n - V^{n-1})/dt: implicit, the
     /// fractional step is unstable (the velocity oscillates with a growing
     /// amplitude at any dt: the pressure's added-mass reaction lags one
     /// step, doc/method.md).
-    void particle_equations(double dt, const Vector<double> &R_lambda, const std::vector<double> &T_integral,
+    void particle_equations(unsigned int step, double dt, const Vector<double> &R_lambda, const std::vector<double> &T_integral,
                             const std::vector<double> &T_moment, Vector<double> &mass_over_dt,
                             Vector<double> &rhs) const;
 
@@ -68,5 +71,6 @@ namespace dlmfd
     std::vector<double>       old_angular_velocity;
     std::vector<Tensor<1, 2>> linear_acceleration;
     std::vector<double>       rotational_acceleration;
+    std::optional<BrownianForce> brownian; // the paper's random force, if on
   };
 } // namespace dlmfd

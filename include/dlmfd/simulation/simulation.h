@@ -67,8 +67,8 @@ namespace dlmfd
     void open_output();
     /// (60), or (63)-(67) with a solid temperature, and the surface multiplier (61)-(62).
     void temperature_step(double time);
-    /// (54)-(57) and the rigidity multiplier (51)-(53).
-    void fluid_step(double time);
+    /// (54)-(57) and the rigidity multiplier (51)-(53) of step @p step, ending at @p time.
+    void fluid_step(unsigned int step, double time);
     /// max relative change per unit time of u, T (and lambda_T); throws on NaN.
     double steady_residual(unsigned int step, double time);
     /// Once per run: a warning when max|u| dt / h of the new velocity exceeds 1.

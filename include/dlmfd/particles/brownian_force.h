@@ -1,0 +1,44 @@
+// The paper's random force on each free particle (Section 4.3.2, (86)-(88)):
+//
+//   F^B = sqrt(2 rho_r S_p K / (Re dt)) Psi,                          (88)
+//
+// the dimensionless form of F^B = sqrt(2 k_B T xi / dt) Psi (86) with the
+// friction xi = K eta and the velocity scale U_c of M U_c^2 = k_B T (87);
+// Psi is a standard Gaussian per component, particle and step. It enters
+// the particle equation (52) as an external force, like gravity; the
+// torque gets none (the paper's method).
+//
+// Why counter-based. The numbers are a pure function of (seed, step,
+// particle): Philox4x32-10 (Random123) of the counter (step, particle) under
+// the key seed, then the Box-Muller transform of its four 32-bit words. A run
+// on any number of ranks draws the same forces (no stream to keep in step
+// across ranks), and a run resumed from a checkpoint continues the same
+// sequence without storing a generator state.
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+
+#include <deal.II/base/tensor.h>
+
+#include <cstdint>
+
+namespace dlmfd
+{
+  using namespace dealii;
+
+  class BrownianForce
+  {
+  public:
+    BrownianForce(const BrownianParameters &parameters, double reynolds, double density_ratio);
+
+    /// F^B (88) on particle @p particle of area @p area in step @p step of length @p dt.
+    Tensor<1, 2> force(std::uint64_t step, std::uint64_t particle, double area, double dt) const;
+
+    /// The standard Gaussian pair Psi of (seed, step, particle).
+    static Tensor<1, 2> gaussian(std::uint32_t seed, std::uint64_t step, std::uint64_t particle);
+
+  private:
+    std::uint32_t seed;
+    double        scale; // 2 rho_r K / Re: F^B = sqrt(scale S_p / dt) Psi
+  };
+} // namespace dlmfd

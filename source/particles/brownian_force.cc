@@ -1,0 +1,35 @@
+#include <dlmfd/particles/brownian_force.h>
+
+#include <Random123/boxmuller.hpp>
+#include <Random123/philox.h>
+
+#include <cmath>
+
+namespace dlmfd
+{
+  BrownianForce::BrownianForce(const BrownianParameters &parameters, const double reynolds, const double density_ratio)
+    : seed(parameters.seed)
+    , scale(2. * density_ratio * parameters.friction_constant / reynolds)
+  {}
+
+  Tensor<1, 2> BrownianForce::force(const std::uint64_t step, const std::uint64_t particle, const double area,
+                                    const double dt) const
+  {
+    return std::sqrt(scale * area / dt) * gaussian(seed, step, particle);
+  }
+
+  Tensor<1, 2> BrownianForce::gaussian(const std::uint32_t seed, const std::uint64_t step, const std::uint64_t particle)
+  {
+    using Generator = r123::Philox4x32;
+    const Generator::ctr_type counter = {{static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
+                                          static_cast<std::uint32_t>(particle),
+                                          static_cast<std::uint32_t>(particle >> 32)}};
+    const Generator::key_type key     = {{seed, 0x42726f77u}}; // the second word: "Brow", apart from other uses
+    const Generator::ctr_type bits    = Generator()(counter, key);
+    // two 64-bit uniforms from the four words, one Gaussian pair from them
+    const std::uint64_t u0 = (static_cast<std::uint64_t>(bits[0]) << 32) | bits[1];
+    const std::uint64_t u1 = (static_cast<std::uint64_t>(bits[2]) << 32) | bits[3];
+    const r123::double2 psi = r123::boxmuller(u0, u1);
+    return Tensor<1, 2>({psi.x, psi.y});
+  }
+} // namespace dlmfd
