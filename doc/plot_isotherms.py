@@ -14,10 +14,9 @@ the VTU (temperature, pressure, vorticity, or a component: velocity:0).
 expression in x and y, e.g. "y") prints the largest difference between the
 field and EXPR at the VTU points and exits with 1 if it exceeds 1e-5 times
 the field's range: a check of the reader (tests/cli). --arrows draws the
-velocity as arrows on an N x N grid over the box (default 32), interpolated
-from the VTU (the paper's Fig. 19a)."""
-import argparse, base64, csv, math, os, re, struct, sys, zlib
-import xml.etree.ElementTree as ET
+velocity as arrows at about N x N of the mesh nodes (default 32; the
+paper's Fig. 19a). The VTU reader is doc/vtu.py."""
+import argparse, csv, math, os, re, sys
 
 import matplotlib
 matplotlib.use("Agg")
@@ -25,45 +24,8 @@ import matplotlib.pyplot as plt
 import matplotlib.tri as mtri
 import numpy as np
 
-NUMPY_TYPES = {"Float32": "<f4", "Float64": "<f8", "Int32": "<i4", "Int64": "<i8", "UInt8": "u1", "UInt32": "<u4"}
-
-
-def decode(array, header_type="<u4"):
-    """The values of a deal.II <DataArray format="binary"> (zlib-compressed, base64)."""
-    text = "".join(array.text.split())
-    kind = np.dtype(NUMPY_TYPES[array.get("type")])
-    first = base64.b64decode(text[:8])                 # holds the number of blocks
-    blocks = struct.unpack("<I", first[:4])[0]
-    header_bytes = (3 + blocks) * 4
-    header_chars = 4 * math.ceil(header_bytes / 3)
-    header = struct.unpack("<%dI" % (3 + blocks), base64.b64decode(text[:header_chars])[:header_bytes])
-    compressed = base64.b64decode(text[header_chars:])
-    sizes, data, start = header[3:], b"", 0
-    for size in sizes:
-        data += zlib.decompress(compressed[start:start + size])
-        start += size
-    return np.frombuffer(data, dtype=kind)
-
-
-def read_piece(file, name):
-    field, _, component = name.partition(":")
-    piece = ET.parse(file).getroot().find("UnstructuredGrid/Piece")
-    points = decode(piece.find("Points/DataArray")).reshape(-1, 3)[:, :2]
-    cells = piece.find("Cells")
-    connectivity = decode(cells.find("DataArray[@Name='connectivity']"))
-    arrays = {a.get("Name"): a for a in piece.find("PointData")}
-    if field not in arrays:
-        sys.exit("%s: no point field <%s> (it has %s)" % (file, field, ", ".join(arrays)))
-    values = decode(arrays[field]).reshape(len(points), -1)
-    if values.shape[1] > 1 and not component:
-        sys.exit("%s: <%s> has %d components: give one, e.g. %s:0" % (file, field, values.shape[1], field))
-    return points, connectivity.reshape(-1, 4), values[:, int(component or 0)]
-
-
-def steps_of(run):
-    pvd = ET.parse(os.path.join(run, "fluid.pvd")).getroot()
-    return [(float(d.get("timestep")), d.get("file")) for d in pvd.iter("DataSet")]
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from vtu import read_pvtu, steps_of  # noqa: E402
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("run")
@@ -87,18 +49,10 @@ else:
         sys.exit("%s: no VTU output at step %d (fluid.pvd has %d steps)" % (args.run, args.step, len(series)))
     time, record = matches[0]
 step = int(re.search(r"_([0-9]+)\.pvtu$", record).group(1))
-pvtu = ET.parse(os.path.join(args.run, record)).getroot()
 
 
 def read_field(name):
-    """The points, the Q1 cells and the values of a point field over all pieces."""
-    points, quads, values = [], [], []
-    for piece in pvtu.iter("Piece"):
-        p, q, v = read_piece(os.path.join(args.run, piece.get("Source")), name)
-        quads.append(q + sum(len(x) for x in points))
-        points.append(p)
-        values.append(v)
-    return np.concatenate(points), np.concatenate(quads), np.concatenate(values).astype(float)
+    return read_pvtu(args.run, record, name)
 
 
 points, quads, values = read_field(args.field)
@@ -121,9 +75,16 @@ fig, ax = plt.subplots(figsize=(7 * min(2.5, (x1 - x0) / (y1 - y0)) + 1.5, 7))
 contours = ax.tricontour(grid, values, levels=args.levels, colors="k", linewidths=0.7)
 ax.tricontourf(grid, values, levels=4 * args.levels, cmap="coolwarm", alpha=0.5)
 if args.arrows:
-    gx, gy = np.meshgrid(np.linspace(x0, x1, args.arrows + 2)[1:-1], np.linspace(y0, y1, args.arrows + 2)[1:-1])
-    u = [mtri.LinearTriInterpolator(grid, read_field("velocity:%d" % c)[2])(gx, gy) for c in (0, 1)]
-    ax.quiver(gx, gy, u[0], u[1], color="tab:green", width=0.0025)
+    # the VTU points are the nodes of the uniform mesh (each piece repeats
+    # its boundary nodes): the velocity on the node grid, every k-th node
+    h = np.min(np.diff(np.unique(np.round(points[:, 0], 9))))
+    I, J = np.rint((points[:, 0] - x0) / h).astype(int), np.rint((points[:, 1] - y0) / h).astype(int)
+    u = np.zeros((2, I.max() + 1, J.max() + 1))
+    for c in (0, 1):
+        u[c, I, J] = read_field("velocity:%d" % c)[2]
+    k = max(1, round((I.max() + 1) / args.arrows))
+    gi, gj = np.meshgrid(np.arange(k // 2, I.max() + 1, k), np.arange(k // 2, J.max() + 1, k), indexing="ij")
+    ax.quiver(x0 + gi * h, y0 + gj * h, u[0, gi, gj], u[1, gi, gj], color="tab:green", width=0.0025)
 particles = os.path.join(args.run, "particles.csv")
 if os.path.exists(particles):
     for r in csv.DictReader(open(particles)):

@@ -54,7 +54,8 @@ namespace dlmfd
 
   bool GeometryParameters::contains_disk(const Point<2> &c, const double r) const
   {
-    return c[1] - r > 0 && c[1] + r < height && (periodic_in_x || (c[0] - r > 0 && c[0] + r < length));
+    return (periodic_in_y || (c[1] - r > 0 && c[1] + r < height)) &&
+           (periodic_in_x || (c[0] - r > 0 && c[0] + r < length));
   }
 
   Tensor<1, 2> GeometryParameters::separation(const Point<2> &a, const Point<2> &b) const
@@ -62,6 +63,8 @@ namespace dlmfd
     Tensor<1, 2> d = b - a;
     if (periodic_in_x)
       d[0] -= length * std::round(d[0] / length);
+    if (periodic_in_y)
+      d[1] -= height * std::round(d[1] / height);
     return d;
   }
 
@@ -78,6 +81,10 @@ namespace dlmfd
     prm.declare_entry("periodic in x", "false", Patterns::Bool(),
                       "Periodic left/right sides (shear cells, plate systems). The "
                       "left/right boundary conditions are then not used.");
+    prm.declare_entry("periodic in y", "false", Patterns::Bool(),
+                      "Periodic bottom/top sides (with periodic in x: a fully periodic box, for the fluid "
+                      "at rest or a particle in a periodic array; finite element only). The bottom/top "
+                      "boundary conditions are then not used, and there are no plates for k_e, c, k_d.");
     prm.leave_subsection();
   }
 
@@ -88,6 +95,7 @@ namespace dlmfd
     height                = prm.get_double("height");
     cells_per_unit_length = prm.get_integer("cells per unit length");
     periodic_in_x         = prm.get_bool("periodic in x");
+    periodic_in_y         = prm.get_bool("periodic in y");
     prm.leave_subsection();
   }
 
@@ -503,10 +511,16 @@ namespace dlmfd
     prm.declare_entry("seed", "1", Patterns::Integer(0), "Seed of the random placement.");
     prm.leave_subsection();
     prm.enter_subsection("brownian motion");
-    prm.declare_entry("brownian model", "none", Patterns::Selection("none|particle force"),
-                      "none, or particle force = the paper's random force (88) on every free particle, "
+    prm.declare_entry("brownian model", "none", Patterns::Selection("none|particle force|fluctuating hydrodynamics"),
+                      "none; particle force = the paper's random force (88) on every free particle, "
                       "F^B = sqrt(2 rho_r S_p K / (Re dt)) Psi, Psi a standard Gaussian per component, "
-                      "particle and step (velocity scale U_c from M U_c^2 = k_B T, (87)).");
+                      "particle and step (velocity scale U_c from M U_c^2 = k_B T, (87)); fluctuating "
+                      "hydrodynamics = a random stress in the fluid momentum equation everywhere "
+                      "(particles included), its covariance 2 k_B T / dt times the assembled viscous "
+                      "stiffness (discrete fluctuation-dissipation; finite element only).");
+    prm.declare_entry("thermal energy", "0", Patterns::Double(0.),
+                      "k_B T in units of rho_f U_c^2 L_c^2 (per unit depth); 0: the particles' rho_r S_p, "
+                      "which is k_B T in the paper's scales (87).");
     prm.declare_entry("friction constant", "6", Patterns::Double(0.),
                       "K of the friction coefficient xi = K eta of (86) (the paper: 6).");
     prm.declare_entry("seed", "1", Patterns::Integer(0),
@@ -605,12 +619,24 @@ namespace dlmfd
     random.seed          = prm.get_integer("seed");
     prm.leave_subsection();
     prm.enter_subsection("brownian motion");
-    brownian.model             = prm.get("brownian model") == "particle force" ? BrownianParameters::Model::particle_force :
-                                                                                 BrownianParameters::Model::none;
+    {
+      const std::string m = prm.get("brownian model");
+      brownian.model      = m == "particle force"            ? BrownianParameters::Model::particle_force :
+                            m == "fluctuating hydrodynamics" ? BrownianParameters::Model::fluctuating_hydrodynamics :
+                                                               BrownianParameters::Model::none;
+    }
+    brownian.thermal_energy    = prm.get_double("thermal energy");
     brownian.friction_constant = prm.get_double("friction constant");
     brownian.seed              = prm.get_integer("seed");
     prm.leave_subsection();
     prm.leave_subsection();
+  }
+
+  double ParticleParameters::thermal_energy() const
+  {
+    if (brownian.thermal_energy > 0. || particles.empty())
+      return brownian.thermal_energy;
+    return density_ratio * M_PI * particles[0].radius * particles[0].radius; // M U_c^2 = k_B T (87)
   }
 
   void ParticleParameters::check(const GeometryParameters &geometry, const std::string &prm_file) const
@@ -624,7 +650,8 @@ namespace dlmfd
         if (p.radius <= 0)
           throw InputError(where + name + " has radius " + std::to_string(p.radius) + " (must be positive)");
         if (!geometry.contains_disk(p.center, p.radius) ||
-            (geometry.periodic_in_x && (p.center[0] < 0 || p.center[0] >= geometry.length)))
+            (geometry.periodic_in_x && (p.center[0] < 0 || p.center[0] >= geometry.length)) ||
+            (geometry.periodic_in_y && (p.center[1] < 0 || p.center[1] >= geometry.height)))
           throw InputError(where + name + " with radius " + std::to_string(p.radius) +
                            " is not inside the box [0, " + std::to_string(geometry.length) + "] x [0, " +
                            std::to_string(geometry.height) + "]");
@@ -735,6 +762,8 @@ namespace dlmfd
       }
     expression("sources", "momentum source", sources.momentum_source, 2);
     expression("sources", "heat source", sources.heat_source, 1);
+    if (discretisation == Discretisation::finite_difference && geometry.periodic_in_y)
+      fail({"geometry"}, "periodic in y", "the finite-difference path is periodic in x only");
     if (discretisation == Discretisation::finite_difference && fe.temperature_theta != 0.5)
       fail({"finite element"}, "temperature theta",
            "the finite-difference temperature step is the ADI Crank-Nicolson of (59): theta must be 0.5");
@@ -767,9 +796,18 @@ namespace dlmfd
                       particles.excess_heat_capacity(), particles.excess_conductivity());
         fail({"particles"}, "solid temperature scheme", m);
       }
-    if (particles.brownian.model != BrownianParameters::Model::none &&
+    if (particles.brownian.model == BrownianParameters::Model::particle_force &&
         particles.motion != ParticleParameters::Motion::free)
       fail({"particles", "brownian motion"}, "brownian model", "a random force needs free particles (motion = free)");
+    if (particles.brownian.model == BrownianParameters::Model::fluctuating_hydrodynamics)
+      {
+        if (discretisation == Discretisation::finite_difference)
+          fail({"particles", "brownian motion"}, "brownian model",
+               "fluctuating hydrodynamics is implemented for the finite element discretisation only");
+        if (particles.brownian.thermal_energy == 0. && particles.particles.empty())
+          fail({"particles", "brownian motion"}, "thermal energy",
+               "fluctuating hydrodynamics without particles needs k_B T (thermal energy > 0)");
+      }
     if (particles.random.number > 0 && particles.random.area_fraction > 0.)
       fail({"particles", "random suspension"}, "area fraction",
            "give the number of particles or the area fraction of the random suspension, not both");

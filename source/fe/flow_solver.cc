@@ -122,6 +122,10 @@ namespace dlmfd
       local_stiffness = local.stiffness;
       local_viscous   = local.step_matrix(dt, 0.5 * nu);
     }
+    if (parameters.particles.brownian.model == BrownianParameters::Model::fluctuating_hydrodynamics)
+      random_stress = std::make_unique<RandomStress<dim>>(dof_u, constraints_u, local_stiffness, nu,
+                                                          parameters.particles.thermal_energy(),
+                                                          parameters.particles.brownian.seed);
     const unsigned int n = fe_u.n_dofs_per_cell();
     // G_i = int div phi_i: the Q1-P0 gradient (B^T) of the cell
     local_gradient.reinit(n, 1);
@@ -378,6 +382,12 @@ namespace dlmfd
       const ProfileScope scope("flow: assemble the viscous rhs");
       assemble_viscous_rhs(temperature, time);
     }
+    if (random_stress)
+      {
+        // the step ending at time = step dt
+        const ProfileScope scope("flow: random stress");
+        random_stress->add(static_cast<std::uint64_t>(std::llround(time / dt)), dt, viscous_rhs);
+      }
     if (multiplier_force)
       {
         // as the pressure term: the force as the nodal acceleration

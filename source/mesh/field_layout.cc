@@ -15,7 +15,7 @@ namespace dlmfd
   namespace
   {
     /// Empty constraints on the locally relevant DoFs, plus the periodic
-    /// left/right sides of a periodic mesh: what every field starts from.
+    /// sides of a periodic mesh: what every field starts from.
     template <int dim>
     void start_with_periodicity(const DoFHandler<dim> &dofs, const FluidMesh<dim> &mesh,
                                 AffineConstraints<double> &constraints)
@@ -24,9 +24,17 @@ namespace dlmfd
       DoFTools::extract_locally_relevant_dofs(dofs, relevant);
       constraints.clear();
       constraints.reinit(relevant);
+      // both directions at once: the corners of a fully periodic box are
+      // then copies of one master, not a chain of copies
+      std::vector<GridTools::PeriodicFacePair<typename DoFHandler<dim>::cell_iterator>> pairs;
       if (mesh.periodic_in_x())
-        DoFTools::make_periodicity_constraints(dofs, static_cast<types::boundary_id>(Side::left),
-                                               static_cast<types::boundary_id>(Side::right), 0, constraints);
+        GridTools::collect_periodic_faces(dofs, static_cast<types::boundary_id>(Side::left),
+                                          static_cast<types::boundary_id>(Side::right), 0, pairs);
+      if (mesh.periodic_in_y())
+        GridTools::collect_periodic_faces(dofs, static_cast<types::boundary_id>(Side::bottom),
+                                          static_cast<types::boundary_id>(Side::top), 1, pairs);
+      if (!pairs.empty())
+        DoFTools::make_periodicity_constraints<dim, dim>(pairs, constraints);
     }
   } // namespace
 
@@ -41,7 +49,7 @@ namespace dlmfd
     for (const bool moving : {false, true})
       for (unsigned int s = 0; s < n_sides; ++s)
         {
-          if (mesh.periodic_in_x() && s < 2)
+          if (mesh.periodic_side(s))
             continue;
           const SideCondition &c = boundary.sides[s];
           if ((c.velocity == SideCondition::Velocity::moving_wall) != moving)
@@ -61,7 +69,7 @@ namespace dlmfd
     start_with_periodicity(dofs, mesh, constraints);
     for (unsigned int s = 0; s < n_sides; ++s)
       {
-        if (mesh.periodic_in_x() && s < 2)
+        if (mesh.periodic_side(s))
           continue;
         const SideCondition &c = boundary.sides[s];
         if (c.temperature == SideCondition::Temperature::dirichlet)
@@ -106,13 +114,13 @@ namespace dlmfd
     for (unsigned int s = 0; s < n_sides; ++s)
       on_side[s] = DoFTools::extract_boundary_dofs(dofs, ComponentMask(), {static_cast<types::boundary_id>(s)});
     auto is_dirichlet = [&](const unsigned int s) {
-      return !(mesh.periodic_in_x() && s < 2) &&
+      return !(mesh.periodic_side(s)) &&
              boundary.sides[s].temperature == SideCondition::Temperature::dirichlet;
     };
     WallDofs walls;
     for (unsigned int s = 0; s < n_sides; ++s)
       {
-        if (mesh.periodic_in_x() && s < 2)
+        if (mesh.periodic_side(s))
           continue;
         for (const auto i : on_side[s])
           {

@@ -11,19 +11,22 @@ namespace dlmfd
     : comm(comm)
     , tria(comm)
     , h(geometry.cell_size())
-    , periodic(geometry.periodic_in_x)
+    , periodic_x(geometry.periodic_in_x)
+    , periodic_y(geometry.periodic_in_y)
   {
     static_assert(dim == 2, "the geometry parameters describe a 2D box; add a depth for 3D");
     const std::vector<unsigned int> repetitions = {geometry.n_cells_x(), geometry.n_cells_y()};
     extent = Point<dim>(geometry.length, geometry.height);
     GridGenerator::subdivided_hyper_rectangle(tria, repetitions, Point<dim>(), extent,
                                               /*colorize=*/true);
-    if (periodic)
-      {
-        GridTools::collect_periodic_faces(tria, static_cast<unsigned int>(Side::left),
-                                          static_cast<unsigned int>(Side::right), 0, face_pairs);
-        tria.add_periodicity(face_pairs);
-      }
+    if (periodic_x)
+      GridTools::collect_periodic_faces(tria, static_cast<unsigned int>(Side::left),
+                                        static_cast<unsigned int>(Side::right), 0, face_pairs);
+    if (periodic_y)
+      GridTools::collect_periodic_faces(tria, static_cast<unsigned int>(Side::bottom),
+                                        static_cast<unsigned int>(Side::top), 1, face_pairs);
+    if (!face_pairs.empty())
+      tria.add_periodicity(face_pairs);
   }
 
   template <int dim>

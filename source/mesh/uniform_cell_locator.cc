@@ -33,6 +33,8 @@ namespace dlmfd
     const double length = nx * h, height = ny * h;
     if (mesh.periodic_in_x())
       x[0] -= length * std::floor(x[0] / length);
+    if (mesh.periodic_in_y())
+      x[1] -= height * std::floor(x[1] / height);
     // a particle in contact with a wall may overlap it slightly (the
     // collision model's overlap limit): its points up to one cell outside
     // couple to the wall cell, where the wall's Dirichlet nodes take none

@@ -20,11 +20,16 @@ namespace dlmfd
 
   Tensor<1, 2> BrownianForce::gaussian(const std::uint32_t seed, const std::uint64_t step, const std::uint64_t particle)
   {
+    return counter_gaussian_pair(seed, particle_force_stream, step, particle);
+  }
+
+  Tensor<1, 2> counter_gaussian_pair(const std::uint32_t seed, const std::uint32_t stream, const std::uint64_t a,
+                                     const std::uint64_t b)
+  {
     using Generator = r123::Philox4x32;
-    const Generator::ctr_type counter = {{static_cast<std::uint32_t>(step), static_cast<std::uint32_t>(step >> 32),
-                                          static_cast<std::uint32_t>(particle),
-                                          static_cast<std::uint32_t>(particle >> 32)}};
-    const Generator::key_type key     = {{seed, 0x42726f77u}}; // the second word: "Brow", apart from other uses
+    const Generator::ctr_type counter = {{static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32),
+                                          static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(b >> 32)}};
+    const Generator::key_type key     = {{seed, stream}};
     const Generator::ctr_type bits    = Generator()(counter, key);
     // two 64-bit uniforms from the four words, one Gaussian pair from them
     const std::uint64_t u0 = (static_cast<std::uint64_t>(bits[0]) << 32) | bits[1];

@@ -148,9 +148,11 @@ namespace dlmfd
 
   std::vector<unsigned int> CollisionModel::walls() const
   {
-    if (geometry.periodic_in_x)
-      return {static_cast<unsigned int>(Side::bottom), static_cast<unsigned int>(Side::top)};
-    return {0, 1, 2, 3};
+    std::vector<unsigned int> sides;
+    for (unsigned int s = 0; s < n_sides; ++s)
+      if (!geometry.periodic_side(s))
+        sides.push_back(s);
+    return sides;
   }
 
   double CollisionModel::wall_distance(const Point<2> &x, const unsigned int side) const

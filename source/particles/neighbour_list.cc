@@ -3,7 +3,8 @@
 namespace dlmfd
 {
   CellBins::CellBins(const GeometryParameters &geometry, const double width)
-    : periodic(geometry.periodic_in_x)
+    : periodic_x(geometry.periodic_in_x)
+    , periodic_y(geometry.periodic_in_y)
     , length(geometry.length)
     , height(geometry.height)
     , nx(std::max(1, static_cast<int>(std::floor(geometry.length / width))))
@@ -13,11 +14,13 @@ namespace dlmfd
 
   std::pair<int, int> CellBins::bin(const Point<2> &x_in) const
   {
-    double x = x_in[0];
-    if (periodic)
+    double x = x_in[0], y = x_in[1];
+    if (periodic_x)
       x -= length * std::floor(x / length);
+    if (periodic_y)
+      y -= height * std::floor(y / height);
     return {std::clamp(static_cast<int>(std::floor(x / (length / nx))), 0, nx - 1),
-            std::clamp(static_cast<int>(std::floor(x_in[1] / (height / ny))), 0, ny - 1)};
+            std::clamp(static_cast<int>(std::floor(y / (height / ny))), 0, ny - 1)};
   }
 
   void CellBins::insert(const unsigned int index, const Point<2> &x)

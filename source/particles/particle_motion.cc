@@ -98,6 +98,8 @@ namespace dlmfd
         P.orientation += dt * w;
         if (geometry.periodic_in_x)
           P.center[0] -= geometry.length * std::floor(P.center[0] / geometry.length);
+        if (geometry.periodic_in_y)
+          P.center[1] -= geometry.height * std::floor(P.center[1] / geometry.height);
       }
   }
 

@@ -30,7 +30,8 @@ namespace dlmfd
     const double wall  = random.wall_gap * a;
     const double x_min = geometry.periodic_in_x ? 0. : a + wall;
     const double x_max = geometry.periodic_in_x ? geometry.length : geometry.length - a - wall;
-    const double y_min = a + wall, y_max = geometry.height - a - wall;
+    const double y_min = geometry.periodic_in_y ? 0. : a + wall;
+    const double y_max = geometry.periodic_in_y ? geometry.height : geometry.height - a - wall;
     const std::string where = "entry <particles/random suspension/";
     if (a <= 0.)
       throw InputError(where + "radius>: must be positive");

@@ -12,6 +12,12 @@ dlmfd_cli_error_test(out_of_range "out_of_range.prm|Line <3>|time step|-0.5" ${_
 dlmfd_cli_error_test(wrong_type "wrong_type.prm|Line <2>|time step|fast" ${_dir}/wrong_type.prm)
 dlmfd_cli_error_test(inconsistent_mesh "inconsistent.prm:2|geometry/length|whole number" ${_dir}/inconsistent.prm)
 dlmfd_cli_error_test(unknown_subsection "unknown_subsection.prm|Line <1>|nonsense" ${_dir}/unknown_subsection.prm)
+dlmfd_cli_error_test(fd_periodic_in_y "heated_cavity_ra1e3.prm|geometry/periodic in y|periodic in x only"
+  --set "discretisation=finite difference" --set "geometry/periodic in y=true" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
+dlmfd_cli_error_test(fluctuations_need_thermal_energy "fluctuating_fluid.prm|particles/brownian motion/thermal energy|needs k_B T"
+  --set "particles/brownian motion/thermal energy=0" ${_dir}/../../prm/fluctuating_fluid.prm)
+dlmfd_cli_error_test(fd_fluctuations "particles/brownian motion/brownian model|finite element discretisation only"
+  --set "discretisation=finite difference" --set "geometry/periodic in y=false" ${_dir}/../../prm/fluctuating_fluid.prm)
 dlmfd_cli_error_test(brownian_needs_free_particles "nanofluid.prm|particles/brownian motion/brownian model|needs free particles"
   --set "particles/motion=fixed" ${_dir}/../../prm/nanofluid.prm)
 dlmfd_cli_error_test(bad_expression "sources/heat source|sin(x" ${_dir}/bad_expression.prm)

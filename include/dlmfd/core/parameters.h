@@ -35,13 +35,17 @@ namespace dlmfd
     double       height                 = 1.;
     unsigned int cells_per_unit_length  = 32;
     bool         periodic_in_x          = false;
+    bool         periodic_in_y          = false;
 
+    /// Whether side s (dlmfd::Side: left, right, bottom, top) is periodic.
+    bool periodic_side(const unsigned int side) const { return side < 2 ? periodic_in_x : periodic_in_y; }
     unsigned int n_cells_x() const;
     unsigned int n_cells_y() const;
     double       cell_size() const { return 1. / cells_per_unit_length; }
-    /// Whether the disk (c, r) lies strictly inside the box (in y only if periodic in x).
+    /// Whether the disk (c, r) lies strictly inside the box (only in the
+    /// directions that are not periodic).
     bool contains_disk(const Point<2> &c, double r) const;
-    /// b - a, the shortest way round if periodic in x.
+    /// b - a, the shortest way round in the periodic directions.
     Tensor<1, 2> separation(const Point<2> &a, const Point<2> &b) const;
 
     static void declare_parameters(ParameterHandler &prm);
@@ -242,11 +246,13 @@ namespace dlmfd
     enum class Model
     {
       none,
-      particle_force // the paper's random force (86)-(88) on each particle
+      particle_force,           // the paper's random force (86)-(88) on each particle
+      fluctuating_hydrodynamics // a random stress in the fluid, discrete fluctuation-dissipation
     };
     Model        model             = Model::none;
     double       friction_constant = 6.; // K of the friction coefficient xi = K eta in (86)
-    unsigned int seed              = 1;  // the random numbers are keyed on (seed, step, particle)
+    unsigned int seed              = 1;  // the random numbers are keyed on (seed, step, particle or cell)
+    double       thermal_energy    = 0.; // k_B T in rho_f U_c^2 L_c^2; 0: rho_r S_p of the particles, (87)
   };
 
   struct ParticleParameters
@@ -322,6 +328,9 @@ namespace dlmfd
     CollisionParameters        collisions;
     RandomSuspensionParameters random;
     BrownianParameters         brownian;
+    /// k_B T of the Brownian motion: the given thermal energy, or rho_r S_p
+    /// of the first particle (87).
+    double thermal_energy() const;
 
     static void declare_parameters(ParameterHandler &prm);
     /// Reads the entries and the particle file (if any); relative particle

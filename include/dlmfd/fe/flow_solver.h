@@ -20,6 +20,7 @@
 #include <dlmfd/mesh/fluid_mesh.h>
 #include <dlmfd/fe/cell_dof_table.h>
 #include <dlmfd/fe/linear_solve.h>
+#include <dlmfd/fe/random_stress.h>
 #include <dlmfd/mesh/cell_shift.h>
 #include <dlmfd/mesh/field_exchange.h>
 #include <dlmfd/mesh/field_levels.h>
@@ -167,6 +168,7 @@ namespace dlmfd
 
     std::unique_ptr<CellShift<dim>> velocity_shift, pressure_shift;
     std::unique_ptr<FieldExchange>  velocity_exchange; // constraints_u and the ghosts of u, planned once
+    std::unique_ptr<RandomStress<dim>> random_stress;  // fluctuating hydrodynamics, if on
     unsigned int velocity_iterations = 0;
     unsigned int pressure_iterations = 0;
   };

@@ -1,6 +1,6 @@
 // The uniform fluid mesh: a p4est-distributed rectangle [0, L] x [0, H] of
 // square cells of size h, with boundary ids 0..3 = left, right, bottom, top
-// (dlmfd::Side) and, optionally, periodic left/right sides.
+// (dlmfd::Side) and, optionally, periodic left/right and bottom/top sides.
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -28,7 +28,10 @@ namespace dlmfd
 
     /// Cell size h (cells are squares).
     double cell_size() const { return h; }
-    bool   periodic_in_x() const { return periodic; }
+    bool   periodic_in_x() const { return periodic_x; }
+    bool   periodic_in_y() const { return periodic_y; }
+    /// Whether side s (dlmfd::Side) is periodic (then it has no boundary condition).
+    bool periodic_side(const unsigned int side) const { return side < 2 ? periodic_x : periodic_y; }
     /// Length of side s of the box.
     double side_length(unsigned int side) const;
 
@@ -43,7 +46,7 @@ namespace dlmfd
     MPI_Comm                                                                          comm;
     parallel::distributed::Triangulation<dim>                                         tria;
     double                                                                            h;
-    bool                                                                              periodic;
+    bool                                                                              periodic_x, periodic_y;
     Point<dim>                                                                        extent;
     std::vector<GridTools::PeriodicFacePair<typename Triangulation<dim>::cell_iterator>> face_pairs;
   };

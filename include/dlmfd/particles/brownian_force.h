@@ -26,6 +26,14 @@ namespace dlmfd
 {
   using namespace dealii;
 
+  /// A standard Gaussian pair that is a pure function of (seed, stream, a,
+  /// b): Philox4x32-10 of the counter (a, b) under the key (seed, stream),
+  /// its four words made into two 64-bit uniforms, Box-Muller. The stream
+  /// keeps apart the numbers of different uses with the same seed.
+  Tensor<1, 2> counter_gaussian_pair(std::uint32_t seed, std::uint32_t stream, std::uint64_t a, std::uint64_t b);
+  constexpr std::uint32_t particle_force_stream = 0x42726f77u; // "Brow": (step, particle)
+  constexpr std::uint32_t fluctuation_stream    = 0x466c7563u; // "Fluc": (step, cell << 8 | pair)
+
   class BrownianForce
   {
   public:

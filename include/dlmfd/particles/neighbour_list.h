@@ -17,8 +17,8 @@
 namespace dlmfd
 {
   /// Square bins of points over the box, at least @p width wide, periodic in
-  /// x where the box is: the points within @p width of x are in x's bin or
-  /// in the eight around it.
+  /// x and in y where the box is: the points within @p width of x are in x's
+  /// bin or in the eight around it.
   class CellBins
   {
   public:
@@ -32,7 +32,7 @@ namespace dlmfd
   private:
     std::pair<int, int> bin(const Point<2> &x) const;
 
-    bool                                   periodic;
+    bool                                   periodic_x, periodic_y;
     double                                 length, height;
     int                                    nx, ny;
     std::vector<std::vector<unsigned int>> bins;
@@ -64,21 +64,33 @@ namespace dlmfd
   void CellBins::for_each_near(const Point<2> &x, const Function &f) const
   {
     const auto [I, J] = bin(x);
+    // the bin index of I + d in a direction of n bins, or -1 where there is none;
+    // with fewer than three bins, the wrap reaches a bin twice: once
+    auto wrap = [](const int i, const int d, const int n, const bool periodic) {
+      int k = i + d;
+      if (k < 0 || k >= n)
+        {
+          if (!periodic)
+            return -1;
+          k = (k + n) % n;
+        }
+      if (periodic && ((n == 1 && d != 0) || (n == 2 && d == 1)))
+        return -1;
+      return k;
+    };
     for (int dI = -1; dI <= 1; ++dI)
       {
-        int K = I + dI;
-        if (K < 0 || K >= nx)
-          {
-            if (!periodic)
-              continue;
-            K = (K + nx) % nx;
-          }
-        // with fewer than three bin columns, the wrap reaches a column twice: once
-        if (periodic && ((nx == 1 && dI != 0) || (nx == 2 && dI == 1)))
+        const int K = wrap(I, dI, nx, periodic_x);
+        if (K < 0)
           continue;
-        for (int L = std::max(J - 1, 0); L <= std::min(J + 1, ny - 1); ++L)
-          for (const unsigned int q : bins[K + nx * L])
-            f(q);
+        for (int dJ = -1; dJ <= 1; ++dJ)
+          {
+            const int L = wrap(J, dJ, ny, periodic_y);
+            if (L < 0)
+              continue;
+            for (const unsigned int q : bins[K + nx * L])
+              f(q);
+          }
       }
   }
 } // namespace dlmfd
