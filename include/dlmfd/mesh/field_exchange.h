@@ -8,11 +8,11 @@
 // Why a class. AffineConstraints::distribute() on a distributed vector
 // builds, at every call, the map of the masters it needs and a ghosted
 // vector with its import; an assignment between the owned and the ghosted
-// layouts plans its import at every call as well. On 2 ranks with periodic
-// constraints (the 1024 x 512 Couette cell) one distribute() took 46-72 ms
-// against 3.7 ms on one rank, twice per fluid step (doc/benchmarks.md).
-// Here the exchanges are Epetra imports made once; the results are the
-// same to the last bit (the same sums in the same order).
+// layouts plans its import at every call as well. With periodic
+// constraints on several ranks that planning cost more than the rest of a
+// particle-free fluid step (doc/benchmarks.md, "The constraints' exchanges
+// planned once"). Here the exchanges are Epetra imports made once, and the
+// constrained entries are set by the same sums in the same order.
 #pragma once
 
 #include <deal.II/base/index_set.h>
