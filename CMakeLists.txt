@@ -28,6 +28,11 @@ file(GLOB_RECURSE DLMFD_LIBRARY_SOURCES ${CMAKE_SOURCE_DIR}/source/*/*.cc)
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
 
+# FFTW (Debian libfftw3-dev): the sine, cosine and Fourier transforms of the
+# fast diagonalisation solves on the uniform box (mesh/fast_diagonalisation.h).
+find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
+find_library(FFTW3_LIBRARY fftw3 REQUIRED)
+
 # One project library, built once per build type; tests and the executable
 # are thin clients of it.
 if(CMAKE_BUILD_TYPE STREQUAL "DebugRelease")
@@ -40,8 +45,8 @@ foreach(_build ${DLMFD_BUILD_TYPES})
   set(_lib dlmfd_lib_${_b})
   add_library(${_lib} SHARED ${DLMFD_LIBRARY_SOURCES})
   target_include_directories(${_lib} PUBLIC ${CMAKE_SOURCE_DIR}/include)
-  target_include_directories(${_lib} PRIVATE ${KLU_INCLUDE_DIR})
-  target_link_libraries(${_lib} ${KLU_LIBRARY})
+  target_include_directories(${_lib} PRIVATE ${KLU_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR})
+  target_link_libraries(${_lib} ${KLU_LIBRARY} ${FFTW3_LIBRARY})
   target_compile_definitions(${_lib} PUBLIC DLMFD_DIMENSION=${DLMFD_DIMENSION})
   deal_ii_setup_target(${_lib} ${_build})
 endforeach()

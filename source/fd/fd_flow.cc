@@ -93,7 +93,6 @@ namespace dlmfd::fd
 
     // null vectors: the constant, and the checkerboard where grad_h kills it
     null_space.clear();
-    pinned_cells.clear();
     std::vector<double> constant(g.n_cells(), 1.), checkerboard(g.n_cells());
     for (unsigned int j = 0; j < ny; ++j)
       for (unsigned int i = 0; i < nx; ++i)
@@ -104,12 +103,8 @@ namespace dlmfd::fd
     for (unsigned int k = 0; k < g.n_nodes(); ++k)
       max_gradient = std::max({max_gradient, std::abs(cx[k]), std::abs(cy[k])});
     null_space.push_back(constant);
-    pinned_cells.push_back(g.cell(0, 0));
     if (max_gradient < 1e-10 / g.h())
-      {
-        null_space.push_back(checkerboard);
-        pinned_cells.push_back(g.cell(1, 0));
-      }
+      null_space.push_back(checkerboard);
     for (auto &z : null_space)
       {
         double norm = 0.;
@@ -119,21 +114,46 @@ namespace dlmfd::fd
           v /= std::sqrt(norm);
       }
 
-    // The singular L is made regular by pinning one cell per null vector
-    // (its row and column replaced by the identity): with a right-hand side
-    // orthogonal to the null space, the solution satisfies every equation.
-    poisson.reinit(poisson_pattern);
-    poisson.copy_from(poisson_unpinned);
-    for (const unsigned int r : pinned_cells)
+    // L = -(L_x (x) N_y + N_x (x) L_y) / h^2 with the 1D cell factors of
+    // the free velocity nodes (every free node weighs 1 here): the fast
+    // diagonalisation solves it directly, its null modes filtered
+    LinePencil pencil[2];
+    for (unsigned int d = 0; d < 2; ++d)
       {
-        for (auto it = poisson.begin(r); it != poisson.end(r); ++it)
-          {
-            if (it->column() != r)
-              poisson.set(it->column(), r, 0.);
-            it->value() = it->column() == r ? 1. : 0.;
-          }
+        const LineLayout &layout = d == 0 ? velocity_layout.x : velocity_layout.y;
+        GridLine          line;
+        line.n_cells  = layout.n_nodes - 1;
+        line.h        = g.h();
+        line.periodic = layout.periodic;
+        line.free_index.assign(layout.n_nodes, -1);
+        for (unsigned int i = 0; i < layout.n_nodes; ++i)
+          if (layout.is_free(i))
+            line.free_index[i] = int(i - layout.first_free());
+        if (line.periodic)
+          line.free_index[line.n_cells] = line.free_index[0];
+        pencil[d].P = line_pressure_difference(line, false);
+        pencil[d].Q = line_pressure_average(line, false);
       }
-    poisson_solver.initialize(poisson);
+    poisson_solver.initialize(pencil[0], pencil[1], -1. / (g.h() * g.h()));
+    check_poisson_solver();
+  }
+
+  void FiniteDifferenceFlow::check_poisson_solver() const
+  {
+    // the transforms must reproduce the assembled L: L L^+ b = b for b = L x
+    const unsigned int n = poisson_unpinned.m();
+    Vector<double>     x(n), b(n), r(n);
+    for (unsigned int k = 0; k < n; ++k)
+      x[k] = std::sin(1.3 * k + 0.2);
+    poisson_unpinned.vmult(b, x);
+    std::vector<double> y(b.begin(), b.end());
+    poisson_solver.solve(y);
+    Vector<double> yv(y.begin(), y.end());
+    poisson_unpinned.vmult(r, yv);
+    r -= b;
+    AssertThrow(r.l2_norm() <= 1e-9 * b.l2_norm(),
+                ExcMessage("FD pressure: the fast diagonalisation does not invert the assembled operator "
+                           "(relative residual " + std::to_string(r.l2_norm() / b.l2_norm()) + ")"));
   }
 
   void FiniteDifferenceFlow::remove_null_space(std::vector<double> &v) const
@@ -239,11 +259,8 @@ namespace dlmfd::fd
     for (double &d : divergence)
       d /= dt;
     remove_null_space(divergence);
-    Vector<double> rhs(divergence.begin(), divergence.end());
-    for (const unsigned int r : pinned_cells)
-      rhs[r] = 0.;
-    poisson_solver.solve(rhs);
-    phi.assign(rhs.begin(), rhs.end());
+    phi = divergence;
+    poisson_solver.solve(phi);
     remove_null_space(phi);
 
     // (56)-(57)

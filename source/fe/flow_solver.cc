@@ -168,9 +168,16 @@ namespace dlmfd
     {
       std::vector<std::vector<bool>> constant_modes;
       DoFTools::extract_constant_modes(dof_u, ComponentMask(), constant_modes);
-      viscous_preconditioner.initialize(viscous_matrix, dt * nu / std::pow(mesh.cell_size(), 2),
-                                        constant_modes);
+      using FE = FiniteElementParameters;
+      viscous_preconditioner.initialize(
+        viscous_matrix, dt * nu / std::pow(mesh.cell_size(), 2), constant_modes,
+        GridSolver::diffusion(dof_u, constraints_u, mesh, viscous_matrix, dt, 0.5 * nu,
+                              parameters.fe.mass_matrix == FE::MassMatrix::lumped,
+                              parameters.fe.quadrature == FE::Quadrature::trapezoidal));
     }
+    // B M_L^-1 B^T of a uniform box: the fast diagonalisation solves it
+    pressure_grid = GridSolver::pressure(dof_p, dof_u, constraints_u, mesh, pressure_poisson);
+    if (!pressure_grid)
     {
       TrilinosWrappers::PreconditionAMG::AdditionalData data;
       data.elliptic              = true;
@@ -416,8 +423,11 @@ namespace dlmfd
     const double rhs_scale = u_sharp.l2_norm() * std::pow(mesh.cell_size(), dim - 1) / dt;
     {
       const ProfileScope scope("flow: pressure CG");
-      pressure_iterations = solve_cg(pressure_poisson, phi, rhs_p, pressure_preconditioner, sp.pressure_tolerance,
-                                     sp.max_iterations, "pressure projection", time, rhs_scale);
+      pressure_iterations =
+        pressure_grid ? solve_cg(pressure_poisson, phi, rhs_p, *pressure_grid, sp.pressure_tolerance, sp.max_iterations,
+                                 "pressure projection", time, rhs_scale) :
+                        solve_cg(pressure_poisson, phi, rhs_p, pressure_preconditioner, sp.pressure_tolerance,
+                                 sp.max_iterations, "pressure projection", time, rhs_scale);
     }
     remove_null_space(phi);
 

@@ -103,7 +103,11 @@ namespace dlmfd
     // M_L^-1 for the multiplier step (61)
     inverse_lumped_mass = dlmfd::inverse_lumped_mass(dof_T, constraints_T, mesh.cell_size(), comm);
 
-    preconditioner.initialize(system_matrix, dt * kappa / std::pow(mesh.cell_size(), 2));
+    using FE = FiniteElementParameters;
+    preconditioner.initialize(system_matrix, dt * kappa / std::pow(mesh.cell_size(), 2), {},
+                              GridSolver::diffusion(dof_T, constraints_T, mesh, system_matrix, dt, theta * kappa,
+                                                    parameters.fe.mass_matrix == FE::MassMatrix::lumped,
+                                                    parameters.fe.quadrature == FE::Quadrature::trapezoidal));
   }
 
   template <int dim>

@@ -6,9 +6,10 @@
 //             lambda_P^n = M_L^-1 int_P lambda^n . v (58: the 1/h^2 spreading),
 //             G = -u.grad u - (Gr/Re^2) T g/|g|, central differences;
 //   (55)      div grad phi = div u# / dt, Neumann (the gradient lives on the
-//             free nodes only), solved by a sparse LU (UMFPACK) factorised
-//             once, with the constant and, in a closed box, the checkerboard
-//             pressure filtered;
+//             free nodes only), solved directly by the fast diagonalisation
+//             (the paper's "fast Poisson solver": cosine and Fourier
+//             transforms, mesh/fast_diagonalisation.h), with the constant
+//             and, in a closed box, the checkerboard pressure filtered;
 //   (56)-(57) u* = u# - dt grad phi, p^{n+1} = p^n + phi.
 //
 // Serial. The fields are also kept as Trilinos vectors on the shared field
@@ -20,6 +21,7 @@
 #include <dlmfd/fd/adi_diffusion.h>
 #include <dlmfd/fd/structured_grid.h>
 #include <dlmfd/mesh/cell_shift.h>
+#include <dlmfd/mesh/fast_diagonalisation.h>
 #include <dlmfd/mesh/fluid_mesh.h>
 
 #include <deal.II/base/function_parser.h>
@@ -80,6 +82,7 @@ namespace dlmfd::fd
 
   private:
     void assemble_poisson();
+    void check_poisson_solver() const;
     void remove_null_space(std::vector<double> &p) const;
     /// G = -u.grad u - (Gr/Re^2) T g/|g| at the nodes (both components).
     void nonlinear_term(const std::vector<double> &ux, const std::vector<double> &uy, const std::vector<double> &T,
@@ -102,10 +105,9 @@ namespace dlmfd::fd
     std::unique_ptr<AdiDiffusion>   viscous;
 
     SparsityPattern                  poisson_pattern;
-    SparseMatrix<double>             poisson_unpinned, poisson;
-    SparseDirectUMFPACK              poisson_solver;
+    SparseMatrix<double>             poisson_unpinned; // the assembled L, for the checks
+    FastDiagonalisation              poisson_solver;
     std::vector<std::vector<double>> null_space; // orthonormal
-    std::vector<unsigned int>        pinned_cells;
 
     std::unique_ptr<FunctionParser<2>> momentum_source;
 

@@ -142,6 +142,7 @@ namespace dlmfd
     TrilinosWrappers::MPI::Vector  lumped_mass_vector, inverse_lumped_mass;
 
     DiffusionPreconditioner           viscous_preconditioner;
+    std::unique_ptr<GridSolver>       pressure_grid; // the fast diagonalisation of a uniform box, or null:
     TrilinosWrappers::PreconditionAMG pressure_preconditioner;
     TrilinosWrappers::SparseMatrix    pressure_preconditioner_matrix; // S + eps I, kept for ML
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/fe/grid_solver.h>
 
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
@@ -16,16 +17,22 @@
 
 namespace dlmfd
 {
-  /// The preconditioner of a diffusion system M/dt + nu A/2: point Jacobi
-  /// while the diffusion number nu dt / h^2 is small (the matrix is then
-  /// dominated by the mass and CG needs a few cheap iterations; Jacobi is
-  /// also independent of the MPI partition), ML AMG when it is large.
+  /// The preconditioner of a diffusion system M/dt + nu A/2: the fast
+  /// diagonalisation of the uniform box where the caller has one (@p grid:
+  /// A's inverse, so CG takes one iteration), else point Jacobi while the
+  /// diffusion number nu dt / h^2 is small (the matrix is then dominated by
+  /// the mass and CG needs a few cheap iterations; Jacobi is also
+  /// independent of the MPI partition), ML AMG when it is large.
   class DiffusionPreconditioner
   {
   public:
     void initialize(const dealii::TrilinosWrappers::SparseMatrix &A, const double diffusion_number,
-                    const std::vector<std::vector<bool>> &constant_modes = {})
+                    const std::vector<std::vector<bool>> &constant_modes = {},
+                    std::unique_ptr<GridSolver> grid = nullptr)
     {
+      grid_solver = std::move(grid);
+      if (grid_solver)
+        return;
       use_amg = diffusion_number > amg_threshold;
       if (use_amg)
         {
@@ -42,7 +49,9 @@ namespace dlmfd
     }
     void vmult(dealii::TrilinosWrappers::MPI::Vector &dst, const dealii::TrilinosWrappers::MPI::Vector &src) const
     {
-      if (use_amg)
+      if (grid_solver)
+        grid_solver->vmult(dst, src);
+      else if (use_amg)
         amg.vmult(dst, src);
       else
         jacobi.vmult(dst, src);
@@ -53,7 +62,11 @@ namespace dlmfd
     /// doc/benchmarks.md and explained in doc/method.md).
     static constexpr double amg_threshold = 12.;
 
+    /// The fast diagonalisation in use, or null.
+    const GridSolver *grid() const { return grid_solver.get(); }
+
   private:
+    std::unique_ptr<GridSolver>                 grid_solver;
     bool                                        use_amg = false;
     dealii::TrilinosWrappers::PreconditionAMG    amg;
     dealii::TrilinosWrappers::PreconditionJacobi jacobi;

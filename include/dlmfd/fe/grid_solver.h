@@ -1,0 +1,89 @@
+// The fast diagonalisation solve (mesh/fast_diagonalisation.h) of an FE
+// operator on the uniform box, applied to Trilinos vectors: the implicit
+// diffusion step M/dt + c K of a Q1 field (one solve per velocity
+// component) and the projection's B M_L^-1 B^T on the P0 pressure.
+//
+// Every rank gathers the free entries of the whole field (one allgather:
+// the transforms need whole grid lines), solves the whole grid and keeps
+// its owned entries. Constrained DoFs, whose rows the assembly leaves
+// diagonal, are divided by that diagonal.
+//
+// The factories return null where the operator is not a tensor product on
+// the free nodes (a mesh that is not a uniform box, or constraints that do
+// not make the free nodes of a field a tensor product of two ranges). They
+// compare the solve with the assembled matrix once, on a random vector:
+// exact() says whether it is the matrix's inverse to round-off (then CG
+// converges in one iteration) or, as with a consistent stiffness and a
+// lumped mass, a spectrally close preconditioner.
+#pragma once
+
+#include <dlmfd/mesh/fast_diagonalisation.h>
+#include <dlmfd/mesh/fluid_mesh.h>
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dlmfd
+{
+  using namespace dealii;
+
+  class GridSolver
+  {
+  public:
+    /// M/dt + c K of a Q1 field (FE_Q or FE_Q^dim) with the matrix @p A
+    /// assembled from them: @p lumped_mass for M (else consistent),
+    /// @p trapezoidal for K's quadrature (else 2x2 Gauss).
+    template <int dim>
+    static std::unique_ptr<GridSolver> diffusion(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
+                                                 const FluidMesh<dim> &mesh, const TrilinosWrappers::SparseMatrix &A,
+                                                 double dt, double c, bool lumped_mass, bool trapezoidal);
+
+    /// B M_L^-1 B^T (the matrix @p S) of the P0 pressure @p dof_p, with the
+    /// velocity's DoFs and constraints (its fixed nodes are not corrected).
+    template <int dim>
+    static std::unique_ptr<GridSolver> pressure(const DoFHandler<dim> &dof_p, const DoFHandler<dim> &dof_u,
+                                                const AffineConstraints<double> &constraints_u,
+                                                const FluidMesh<dim> &mesh, const TrilinosWrappers::SparseMatrix &S);
+
+    /// dst = A^-1 src (a pseudo-inverse on the pressure's null vectors).
+    void vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const;
+
+    /// Whether the solve is A's inverse to round-off (see above).
+    bool exact() const { return relative_residual < 1e-8; }
+    /// |A x - b| / |b| of the solve on a random b, measured at set-up.
+    double measured_relative_residual() const { return relative_residual; }
+    /// e.g. "DST-I x DST-I" per block, for logs and tests.
+    std::string description() const;
+
+  private:
+    GridSolver() = default;
+    void check_against(const TrilinosWrappers::SparseMatrix &A, const IndexSet &owned, MPI_Comm comm);
+
+    MPI_Comm comm = MPI_COMM_SELF;
+    /// One solve per block (velocity component, or the one scalar field).
+    std::vector<std::unique_ptr<FastDiagonalisation>> blocks;
+    /// This rank's owned free DoFs: position in the local array, block, grid point.
+    struct FreeDof
+    {
+      unsigned int local, block, point;
+    };
+    std::vector<FreeDof> owned_free;
+    /// Owned constrained DoFs: position in the local array and 1/A_ii.
+    std::vector<std::pair<unsigned int, double>> owned_fixed;
+    /// The (block, grid point) of every rank's free DoFs, in rank order, and the counts.
+    std::vector<std::pair<unsigned int, unsigned int>> all_free;
+    std::vector<int>                                   counts, offsets;
+    double                                             relative_residual = 1.;
+    mutable std::vector<double>                        send, receive;
+    mutable std::vector<std::vector<double>>           grids;
+
+    template <int dim>
+    friend struct GridSolverBuilder;
+  };
+} // namespace dlmfd

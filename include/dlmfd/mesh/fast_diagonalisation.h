@@ -1,0 +1,110 @@
+// The direct solve of a tensor-product operator on the uniform mesh: the
+// fast diagonalisation method (Lynch, Rice & Thomas, Numer. Math. 6 (1964)
+// 185). On a box of uniform cells the implicit operators of the scheme are
+//   A = c (P_x (x) Q_y + Q_x (x) P_y),
+// with one pair of symmetric 1D matrices (P, Q) per direction, P + Q
+// positive definite:
+// - the Crank-Nicolson diffusion steps M/dt + c K of (54) and (60), with
+//   P = K_1 + M_1/(2 c dt), Q = M_1 (Q1 mass and stiffness of one line);
+// - the projection's pressure operator B M_L^-1 B^T of (55), with P = the
+//   1D divergence D M_L^-1 D^T and Q = the 1D average W M_L^-1 W^T of the
+//   Q1-P0 pair (the FD half-staggered D G has the same factors).
+// In each direction one basis V diagonalises both matrices (V^T P V = diag
+// p, V^T Q V = diag q), so A = (V_x (x) V_y)^-T diag(c (p_k q_l + q_k p_l))
+// (V_x (x) V_y)^-1 and A^-1 is two transforms per direction and a
+// division. Null modes (the pressure's constant and checkerboard, where
+// p_k q_l + q_k p_l = 0) get 0: the pseudo-inverse.
+//
+// The basis of a direction is a sine (DST-I: both ends fixed), cosine
+// (DCT-I: both ends free) or Fourier (periodic) transform done by FFTW in
+// O(n log n) when it diagonalises the pair, which is checked, not assumed;
+// otherwise the pair's generalised eigenvectors from LAPACK, applied as a
+// dense product (O(n^2) per line: a line fixed at one end and free at the
+// other). The pressure factors of a closed box are a cosine pair: both
+// are, row for row, half of the reflected interior stencil at the ends,
+// like the nodal Neumann matrices, so DCT-I on the cells fits both.
+//
+// Arrays are indexed X[i + n_x j] over the free points of the two directions.
+#pragma once
+
+#include <deal.II/lac/full_matrix.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dlmfd
+{
+  using namespace dealii;
+
+  /// The two symmetric matrices of one direction, on its free points.
+  struct LinePencil
+  {
+    FullMatrix<double> P, Q;
+  };
+
+  /// The free nodes of one grid line of n_cells uniform cells: node i
+  /// (0..n_cells) is free point free_index[i], or not free (-1). In a
+  /// periodic direction node n_cells is node 0 (both carry one index).
+  struct GridLine
+  {
+    unsigned int     n_cells  = 0;
+    double           h        = 1.;
+    bool             periodic = false;
+    std::vector<int> free_index;
+    unsigned int     n_free() const;
+  };
+
+  /// Q1 on one line: the mass (consistent, or lumped: h/2 per cell end) and
+  /// the stiffness, on the free nodes.
+  FullMatrix<double> line_mass(const GridLine &line, bool lumped);
+  FullMatrix<double> line_stiffness(const GridLine &line);
+
+  /// The Q1-P0 pressure factors of one line, on its cells: P = D M_L^-1 D^T
+  /// and Q = W M_L^-1 W^T with D the cell differences (+-1), W the cell
+  /// averages (h/2 per end) and M_L the lumped nodal mass, on the free
+  /// nodes of @p velocity_line only (fixed velocities are not corrected).
+  /// For the direction of one velocity component the P factor uses that
+  /// component's line and the Q factor the other component's. Without
+  /// @p lumped_weights every free node weighs 1/h (the FD operator).
+  FullMatrix<double> line_pressure_difference(const GridLine &velocity_line, bool lumped_weights = true);
+  FullMatrix<double> line_pressure_average(const GridLine &velocity_line, bool lumped_weights = true);
+
+  class FastDiagonalisation
+  {
+  public:
+    FastDiagonalisation();
+    ~FastDiagonalisation();
+    FastDiagonalisation(const FastDiagonalisation &) = delete;
+    FastDiagonalisation &operator=(const FastDiagonalisation &) = delete;
+
+    /// A = c (x.P (x) y.Q + x.Q (x) y.P).
+    void initialize(const LinePencil &x, const LinePencil &y, double c);
+
+    unsigned int n_x() const { return nx; }
+    unsigned int n_y() const { return ny; }
+
+    /// X <- A^+ X (the pseudo-inverse: null modes are set to 0).
+    void solve(std::vector<double> &X) const;
+
+    /// Y = A X (the tensor-product operator itself, for checks).
+    void apply(const std::vector<double> &X, std::vector<double> &Y) const;
+
+    /// The transform of each direction, e.g. "DST-I x DCT-I", "dense x dense".
+    std::string transform_names() const;
+
+    /// How many modes the pseudo-inverse leaves out.
+    unsigned int n_null_modes() const { return null_modes; }
+
+    struct Line; // one direction's transform (defined in the .cc)
+
+  private:
+    std::unique_ptr<Line> x_line, y_line;
+    LinePencil            x_pencil, y_pencil;
+    double                c = 1.;
+    unsigned int          nx = 0, ny = 0;
+    std::vector<double>   inverse_diagonal; // 1/(c (p_k q_l + q_k p_l)), 0 on null modes
+    unsigned int          null_modes = 0;
+    mutable std::vector<double> work;
+  };
+} // namespace dlmfd

@@ -1,0 +1,319 @@
+#include <dlmfd/fe/grid_solver.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/fe/fe.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace dlmfd
+{
+  template <int dim>
+  struct GridSolverBuilder
+  {
+    static_assert(dim == 2, "the fast diagonalisation is written for 2D boxes");
+
+    const FluidMesh<dim> &mesh;
+    MPI_Comm              comm;
+    double                h = 1.;
+    Point<dim>            origin;
+    unsigned int          n_cells[dim] = {};
+
+    explicit GridSolverBuilder(const FluidMesh<dim> &mesh)
+      : mesh(mesh)
+      , comm(mesh.communicator())
+      , h(mesh.cell_size())
+    {
+      // the box: its lower corner and cells per direction
+      double low[dim], high[dim];
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          low[d]  = std::numeric_limits<double>::max();
+          high[d] = -std::numeric_limits<double>::max();
+        }
+      for (const auto &cell : mesh.triangulation().active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                low[d]  = std::min(low[d], cell->vertex(v)[d]);
+                high[d] = std::max(high[d], cell->vertex(v)[d]);
+              }
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          origin[d]  = Utilities::MPI::min(low[d], comm);
+          n_cells[d] = static_cast<unsigned int>(std::lround((Utilities::MPI::max(high[d], comm) - origin[d]) / h));
+        }
+    }
+
+    /// Whether the mesh is the full uniform box of n_cells[0] x n_cells[1] cells.
+    bool is_uniform_box() const
+    {
+      return mesh.triangulation().n_global_active_cells() == std::size_t(n_cells[0]) * n_cells[1];
+    }
+
+    /// The grid index of a point on the nodes (or, shifted by h/2, cells).
+    bool grid_index(const Point<dim> &x, const double shift, unsigned int (&ij)[dim]) const
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double s = (x[d] - origin[d]) / h - shift;
+          const long   k = std::lround(s);
+          if (std::abs(s - k) > 1e-6 || k < 0)
+            return false;
+          ij[d] = static_cast<unsigned int>(k);
+        }
+      return true;
+    }
+
+    struct NodalDof
+    {
+      types::global_dof_index dof;
+      unsigned int            component, i, j;
+      bool                    free;
+    };
+
+    /// The owned DoFs of a Q1 field with their nodes, and per component the
+    /// free lines (empty if the free nodes are not a tensor product).
+    bool nodal_layout(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
+                      std::vector<NodalDof> &owned_dofs, std::vector<std::array<GridLine, dim>> &lines) const
+    {
+      const unsigned int n_comp = dofs.get_fe().n_components();
+      const IndexSet    &owned  = dofs.locally_owned_dofs();
+      const unsigned int nx = n_cells[0] + 1, ny = n_cells[1] + 1;
+      // per component and node: 0 not seen, 1 free, 2 constrained
+      std::vector<int>  flags(std::size_t(n_comp) * nx * ny, 0);
+      std::vector<bool> seen(owned.n_elements(), false);
+      owned_dofs.clear();
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            {
+              unsigned int ij[dim];
+              if (!grid_index(cell->vertex(v), 0., ij) || ij[0] >= nx || ij[1] >= ny)
+                return false;
+              for (unsigned int c = 0; c < n_comp; ++c)
+                {
+                  const types::global_dof_index dof = cell->vertex_dof_index(v, c);
+                  if (!owned.is_element(dof) || seen[owned.index_within_set(dof)])
+                    continue;
+                  seen[owned.index_within_set(dof)] = true;
+                  const bool free = !constraints.is_constrained(dof);
+                  owned_dofs.push_back({dof, c, ij[0], ij[1], free});
+                  flags[(std::size_t(c) * ny + ij[1]) * nx + ij[0]] = free ? 1 : 2;
+                }
+            }
+      MPI_Allreduce(MPI_IN_PLACE, flags.data(), int(flags.size()), MPI_INT, MPI_MAX, comm);
+
+      lines.assign(n_comp, {});
+      for (unsigned int c = 0; c < n_comp; ++c)
+        {
+          auto flag = [&](unsigned int i, unsigned int j) { return flags[(std::size_t(c) * ny + j) * nx + i]; };
+          std::vector<bool> fx(nx, false), fy(ny, false);
+          for (unsigned int j = 0; j < ny; ++j)
+            for (unsigned int i = 0; i < nx; ++i)
+              {
+                if (flag(i, j) == 0)
+                  return false; // a node no rank owns: not the box we think
+                if (flag(i, j) == 1)
+                  fx[i] = fy[j] = true;
+              }
+          for (unsigned int j = 0; j < ny; ++j)
+            for (unsigned int i = 0; i < nx; ++i)
+              if ((flag(i, j) == 1) != (fx[i] && fy[j]))
+                return false; // the free nodes are not a tensor product
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const std::vector<bool> &f    = d == 0 ? fx : fy;
+              GridLine                &line = lines[c][d];
+              line.n_cells                  = n_cells[d];
+              line.h                        = h;
+              line.periodic = d == 0 ? mesh.periodic_in_x() : mesh.periodic_in_y();
+              line.free_index.assign(n_cells[d] + 1, -1);
+              int k = 0;
+              for (unsigned int i = 0; i <= n_cells[d]; ++i)
+                if (f[i])
+                  line.free_index[i] = k++;
+              if (k == 0)
+                return false;
+              if (line.periodic)
+                {
+                  // node n is node 0: exactly one of them is free
+                  if (f[0] == f[n_cells[d]])
+                    return false;
+                  int &image = f[0] ? line.free_index[n_cells[d]] : line.free_index[0];
+                  image      = f[0] ? line.free_index[0] : line.free_index[n_cells[d]];
+                }
+            }
+        }
+      return true;
+    }
+
+    void finish(GridSolver &solver, const IndexSet &owned) const
+    {
+      solver.comm = comm;
+      // every rank's free DoFs as (block, grid point), in rank order
+      std::vector<std::pair<unsigned int, unsigned int>> mine;
+      for (const auto &f : solver.owned_free)
+        mine.emplace_back(f.block, f.point);
+      const auto all = Utilities::MPI::all_gather(comm, mine);
+      solver.counts.clear();
+      solver.offsets.clear();
+      solver.all_free.clear();
+      for (const auto &r : all)
+        {
+          solver.offsets.push_back(solver.all_free.size());
+          solver.counts.push_back(r.size());
+          solver.all_free.insert(solver.all_free.end(), r.begin(), r.end());
+        }
+      solver.send.resize(solver.owned_free.size());
+      solver.receive.resize(solver.all_free.size());
+      solver.grids.resize(solver.blocks.size());
+      for (unsigned int b = 0; b < solver.blocks.size(); ++b)
+        solver.grids[b].assign(std::size_t(solver.blocks[b]->n_x()) * solver.blocks[b]->n_y(), 0.);
+      (void)owned;
+    }
+  };
+
+  template <int dim>
+  std::unique_ptr<GridSolver> GridSolver::diffusion(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
+                                                    const FluidMesh<dim> &mesh, const TrilinosWrappers::SparseMatrix &A,
+                                                    const double dt, const double c, const bool lumped_mass,
+                                                    const bool trapezoidal)
+  {
+    GridSolverBuilder<dim> builder(mesh);
+    if (!builder.is_uniform_box() || c <= 0.)
+      return nullptr;
+    std::vector<typename GridSolverBuilder<dim>::NodalDof> nodal;
+    std::vector<std::array<GridLine, dim>>                 lines;
+    const bool ok = builder.nodal_layout(dofs, constraints, nodal, lines);
+    if (!Utilities::MPI::min(ok ? 1 : 0, mesh.communicator()))
+      return nullptr;
+
+    std::unique_ptr<GridSolver> solver(new GridSolver());
+    // M/dt + c (K_x M_y + M_x K_y) = c ((K + M/(2 c dt))_x M_y + M_x (K + M/(2 c dt))_y)
+    // exactly when the stiffness' transverse mass is the mass (Gauss and
+    // consistent, or trapezoidal and lumped); else M stands in for it
+    (void)trapezoidal;
+    for (const auto &l : lines)
+      {
+        LinePencil pencil[dim];
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            pencil[d].Q = line_mass(l[d], lumped_mass);
+            pencil[d].P = line_stiffness(l[d]);
+            pencil[d].P.add(1. / (2. * c * dt), pencil[d].Q);
+          }
+        solver->blocks.push_back(std::make_unique<FastDiagonalisation>());
+        solver->blocks.back()->initialize(pencil[0], pencil[1], c);
+      }
+    const IndexSet &owned = dofs.locally_owned_dofs();
+    for (const auto &n : nodal)
+      {
+        const unsigned int local = owned.index_within_set(n.dof);
+        if (n.free)
+          {
+            const GridLine &lx = lines[n.component][0], &ly = lines[n.component][1];
+            solver->owned_free.push_back(
+              {local, n.component, unsigned(lx.free_index[n.i]) + lx.n_free() * unsigned(ly.free_index[n.j])});
+          }
+        else
+          solver->owned_fixed.emplace_back(local, 1. / A.diag_element(n.dof));
+      }
+    builder.finish(*solver, owned);
+    solver->check_against(A, owned, mesh.communicator());
+    return solver;
+  }
+
+  template <int dim>
+  std::unique_ptr<GridSolver> GridSolver::pressure(const DoFHandler<dim> &dof_p, const DoFHandler<dim> &dof_u,
+                                                   const AffineConstraints<double> &constraints_u,
+                                                   const FluidMesh<dim> &mesh, const TrilinosWrappers::SparseMatrix &S)
+  {
+    GridSolverBuilder<dim> builder(mesh);
+    if (!builder.is_uniform_box() || dof_u.get_fe().n_components() != dim)
+      return nullptr;
+    std::vector<typename GridSolverBuilder<dim>::NodalDof> nodal;
+    std::vector<std::array<GridLine, dim>>                 lines;
+    const bool ok = builder.nodal_layout(dof_u, constraints_u, nodal, lines);
+    if (!Utilities::MPI::min(ok ? 1 : 0, mesh.communicator()))
+      return nullptr;
+
+    // S = sum_d B_d M_L^-1 B_d^T, B_x = D_x (x) W_y, B_y = W_x (x) D_y:
+    // S = L_x(u) (x) N_y(u) + N_x(v) (x) L_y(v), L = D M_L^-1 D^T, N = W M_L^-1 W^T
+    LinePencil x, y;
+    x.P = line_pressure_difference(lines[0][0]);
+    x.Q = line_pressure_average(lines[1][0]);
+    y.P = line_pressure_difference(lines[1][1]);
+    y.Q = line_pressure_average(lines[0][1]);
+    std::unique_ptr<GridSolver> solver(new GridSolver());
+    solver->blocks.push_back(std::make_unique<FastDiagonalisation>());
+    solver->blocks.back()->initialize(x, y, 1.);
+
+    const IndexSet                      &owned = dof_p.locally_owned_dofs();
+    std::vector<types::global_dof_index> dof(1);
+    bool                                 placed = true;
+    for (const auto &cell : dof_p.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dof);
+          unsigned int ij[dim];
+          if (!builder.grid_index(cell->center(), 0.5, ij))
+            placed = false;
+          else
+            solver->owned_free.push_back({unsigned(owned.index_within_set(dof[0])), 0u, ij[0] + builder.n_cells[0] * ij[1]});
+        }
+    if (!Utilities::MPI::min(placed ? 1 : 0, mesh.communicator()))
+      return nullptr;
+    builder.finish(*solver, owned);
+    solver->check_against(S, owned, mesh.communicator());
+    return solver;
+  }
+
+  void GridSolver::vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const
+  {
+    const double *s = src.trilinos_vector()[0];
+    double       *d = dst.trilinos_vector()[0];
+    for (std::size_t k = 0; k < owned_free.size(); ++k)
+      send[k] = s[owned_free[k].local];
+    MPI_Allgatherv(send.data(), int(send.size()), MPI_DOUBLE, receive.data(), counts.data(), offsets.data(),
+                   MPI_DOUBLE, comm);
+    for (std::size_t k = 0; k < all_free.size(); ++k)
+      grids[all_free[k].first][all_free[k].second] = receive[k];
+    for (unsigned int b = 0; b < blocks.size(); ++b)
+      blocks[b]->solve(grids[b]);
+    for (const auto &f : owned_free)
+      d[f.local] = grids[f.block][f.point];
+    for (const auto &[local, inverse_diagonal] : owned_fixed)
+      d[local] = s[local] * inverse_diagonal;
+  }
+
+  void GridSolver::check_against(const TrilinosWrappers::SparseMatrix &A, const IndexSet &owned, const MPI_Comm c)
+  {
+    // b = A x for a random x (the same on every partition: keyed on the DoF)
+    TrilinosWrappers::MPI::Vector x(owned, c), b(owned, c), y(owned, c), r(owned, c);
+    for (const auto i : owned)
+      x[i] = std::sin(12.9898 * (i + 1.)) * 43758.5453 - std::floor(std::sin(12.9898 * (i + 1.)) * 43758.5453) - 0.5;
+    A.vmult(b, x);
+    vmult(y, b);
+    A.vmult(r, y);
+    r -= b;
+    relative_residual = r.l2_norm() / b.l2_norm();
+  }
+
+  std::string GridSolver::description() const
+  {
+    std::string s;
+    for (const auto &b : blocks)
+      s += (s.empty() ? "" : ", ") + b->transform_names();
+    return s;
+  }
+
+  template std::unique_ptr<GridSolver> GridSolver::diffusion(const DoFHandler<2> &, const AffineConstraints<double> &,
+                                                             const FluidMesh<2> &, const TrilinosWrappers::SparseMatrix &,
+                                                             double, double, bool, bool);
+  template std::unique_ptr<GridSolver> GridSolver::pressure(const DoFHandler<2> &, const DoFHandler<2> &,
+                                                            const AffineConstraints<double> &, const FluidMesh<2> &,
+                                                            const TrilinosWrappers::SparseMatrix &);
+} // namespace dlmfd

@@ -1,0 +1,156 @@
+// The fast diagonalisation solve (mesh/fast_diagonalisation.h) against its
+// own operator A = c (P_x (x) Q_y + Q_x (x) P_y) on small grids: for every
+// kind of line end the solve must invert A to round-off, and the transform
+// picked must be the one the ends allow.
+#include <dlmfd/mesh/fast_diagonalisation.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace dlmfd;
+
+namespace
+{
+  enum class Ends
+  {
+    fixed,    // Dirichlet at both ends
+    free,     // Neumann at both ends
+    periodic, // node n is node 0
+    mixed     // fixed at the low end, free at the high one
+  };
+
+  GridLine make_line(const unsigned int n_cells, const double h, const Ends ends)
+  {
+    GridLine line;
+    line.n_cells  = n_cells;
+    line.h        = h;
+    line.periodic = ends == Ends::periodic;
+    line.free_index.assign(n_cells + 1, -1);
+    int k = 0;
+    for (unsigned int i = 0; i <= n_cells; ++i)
+      {
+        const bool fixed = (i == 0 && (ends == Ends::fixed || ends == Ends::mixed)) ||
+                           (i == n_cells && ends == Ends::fixed);
+        if (!fixed && !(line.periodic && i == n_cells))
+          line.free_index[i] = k++;
+      }
+    if (line.periodic)
+      line.free_index[n_cells] = line.free_index[0];
+    return line;
+  }
+
+  LinePencil diffusion_pencil(const GridLine &line, const bool lumped, const double c, const double dt)
+  {
+    LinePencil p;
+    p.Q = line_mass(line, lumped);
+    p.P = line_stiffness(line);
+    p.P.add(1. / (2. * c * dt), p.Q);
+    return p;
+  }
+
+  std::vector<double> pseudo_random(const std::size_t n)
+  {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] = std::sin(3.7 * i + 1.) + 0.3 * std::cos(11.1 * i);
+    return x;
+  }
+
+  double relative_difference(const std::vector<double> &a, const std::vector<double> &b)
+  {
+    double d = 0, s = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      {
+        d += (a[i] - b[i]) * (a[i] - b[i]);
+        s += b[i] * b[i];
+      }
+    return std::sqrt(d / s);
+  }
+
+  /// x -> A^-1 A x for the diffusion operator with the given ends.
+  double diffusion_round_trip(const Ends ex, const Ends ey, const bool lumped, std::string &names)
+  {
+    const double        h = 1. / 12, c = 0.7 * 0.5, dt = 0.01; // diffusion number c dt / h^2 ~ 0.5
+    FastDiagonalisation fd;
+    fd.initialize(diffusion_pencil(make_line(12, h, ex), lumped, c, dt),
+                  diffusion_pencil(make_line(9, h, ey), lumped, c, dt), c);
+    names                       = fd.transform_names();
+    const std::vector<double> x = pseudo_random(std::size_t(fd.n_x()) * fd.n_y());
+    std::vector<double>       b;
+    fd.apply(x, b);
+    fd.solve(b);
+    EXPECT_EQ(fd.n_null_modes(), 0u);
+    return relative_difference(b, x);
+  }
+} // namespace
+
+TEST(FastDiagonalisation, InvertsTheDiffusionOperatorForEveryKindOfLineEnd)
+{
+  struct Case
+  {
+    Ends        x, y;
+    bool        lumped;
+    std::string names;
+  };
+  const std::vector<Case> cases = {{Ends::fixed, Ends::fixed, false, "DST-I x DST-I"},
+                                   {Ends::fixed, Ends::free, false, "DST-I x DCT-I"},
+                                   {Ends::periodic, Ends::fixed, false, "Fourier x DST-I"},
+                                   {Ends::periodic, Ends::periodic, true, "Fourier x Fourier"},
+                                   {Ends::free, Ends::free, true, "DCT-I x DCT-I"},
+                                   {Ends::mixed, Ends::fixed, false, "dense x DST-I"}};
+  for (const auto &c : cases)
+    {
+      std::string names;
+      const double error = diffusion_round_trip(c.x, c.y, c.lumped, names);
+      EXPECT_EQ(names, c.names);
+      EXPECT_LT(error, 1e-12) << names;
+    }
+}
+
+TEST(FastDiagonalisation, PseudoInvertsTheClosedBoxPressureOperatorWithItsTwoNullModes)
+{
+  // B M_L^-1 B^T of Q1-P0 with no-slip walls: L (x) N + N (x) L on the
+  // cells; null modes: the constant and the checkerboard
+  const double        h = 1. / 10;
+  const GridLine      lx = make_line(10, h, Ends::fixed), ly = make_line(7, h, Ends::fixed);
+  LinePencil          x{line_pressure_difference(lx), line_pressure_average(lx)};
+  LinePencil          y{line_pressure_difference(ly), line_pressure_average(ly)};
+  FastDiagonalisation fd;
+  fd.initialize(x, y, 1.);
+  EXPECT_EQ(fd.transform_names(), "DCT-I x DCT-I");
+  EXPECT_EQ(fd.n_null_modes(), 2u);
+  // a consistent right-hand side b = A z: A A^+ b = b
+  std::vector<double> b, y_, r;
+  fd.apply(pseudo_random(10 * 7), b);
+  y_ = b;
+  fd.solve(y_);
+  fd.apply(y_, r);
+  EXPECT_LT(relative_difference(r, b), 1e-11);
+  // the constant is a null vector of the operator and of its pseudo-inverse
+  std::vector<double> one(10 * 7, 1.), image;
+  fd.apply(one, image);
+  double largest = 0;
+  for (const double v : image)
+    largest = std::max(largest, std::abs(v));
+  EXPECT_LT(largest, 1e-12);
+}
+
+TEST(FastDiagonalisation, PeriodicPressureOperatorIsDiagonalisedByFourierAndCosine)
+{
+  const double        h  = 1. / 8;
+  const GridLine      lx = make_line(8, h, Ends::periodic), ly = make_line(6, h, Ends::fixed);
+  LinePencil          x{line_pressure_difference(lx), line_pressure_average(lx)};
+  LinePencil          y{line_pressure_difference(ly), line_pressure_average(ly)};
+  FastDiagonalisation fd;
+  fd.initialize(x, y, 1.);
+  EXPECT_EQ(fd.transform_names(), "Fourier x DCT-I");
+  std::vector<double> b, z, r;
+  fd.apply(pseudo_random(8 * 6), b);
+  z = b;
+  fd.solve(z);
+  fd.apply(z, r);
+  EXPECT_LT(relative_difference(r, b), 1e-11);
+}
