@@ -150,29 +150,65 @@ namespace dlmfd
       return true;
     }
 
-    void finish(GridSolver &solver, const IndexSet &owned) const
+    void finish(GridSolver &solver) const
     {
-      solver.comm = comm;
-      // every rank's free DoFs as (block, grid point), in rank order
-      std::vector<std::pair<unsigned int, unsigned int>> mine;
-      for (const auto &f : solver.owned_free)
-        mine.emplace_back(f.block, f.point);
-      const auto all = Utilities::MPI::all_gather(comm, mine);
-      solver.counts.clear();
-      solver.offsets.clear();
-      solver.all_free.clear();
-      for (const auto &r : all)
+      solver.comm                = comm;
+      const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+      // the free DoFs, grouped by the rank that holds their row
+      std::vector<unsigned int> dest(solver.owned_free.size());
+      for (std::size_t k = 0; k < dest.size(); ++k)
+        dest[k] = solver.blocks[solver.owned_free[k].block]->row_owner(solver.owned_free[k].j);
+      solver.send_order.resize(dest.size());
+      for (std::size_t k = 0; k < dest.size(); ++k)
+        solver.send_order[k] = k;
+      std::stable_sort(solver.send_order.begin(), solver.send_order.end(),
+                       [&](unsigned int a, unsigned int b) { return dest[a] < dest[b]; });
+      solver.send_counts.assign(n_ranks, 0);
+      for (const unsigned int d : dest)
+        ++solver.send_counts[d];
+      solver.receive_counts.assign(n_ranks, 0);
+      MPI_Alltoall(solver.send_counts.data(), 1, MPI_INT, solver.receive_counts.data(), 1, MPI_INT, comm);
+      auto offsets = [n_ranks](const std::vector<int> &counts) {
+        std::vector<int> o(n_ranks, 0);
+        for (unsigned int r = 1; r < n_ranks; ++r)
+          o[r] = o[r - 1] + counts[r - 1];
+        return o;
+      };
+      solver.send_offsets    = offsets(solver.send_counts);
+      solver.receive_offsets = offsets(solver.receive_counts);
+      // where each entry goes on the receiving rank: (block, position in its rows)
+      std::vector<unsigned int> targets;
+      for (const unsigned int k : solver.send_order)
         {
-          solver.offsets.push_back(solver.all_free.size());
-          solver.counts.push_back(r.size());
-          solver.all_free.insert(solver.all_free.end(), r.begin(), r.end());
+          const auto &f  = solver.owned_free[k];
+          const auto &fd = *solver.blocks[f.block];
+          targets.push_back(f.block);
+          targets.push_back(f.i + fd.n_x() * (f.j - fd.row_begin(dest[k])));
         }
-      solver.send.resize(solver.owned_free.size());
-      solver.receive.resize(solver.all_free.size());
-      solver.grids.resize(solver.blocks.size());
+      std::vector<int> send2(n_ranks), offs2(n_ranks), receive2(n_ranks), roffs2(n_ranks);
+      for (unsigned int r = 0; r < n_ranks; ++r)
+        {
+          send2[r]    = 2 * solver.send_counts[r];
+          offs2[r]    = 2 * solver.send_offsets[r];
+          receive2[r] = 2 * solver.receive_counts[r];
+          roffs2[r]   = 2 * solver.receive_offsets[r];
+        }
+      const int                 n_receive = roffs2.back() + receive2.back();
+      std::vector<unsigned int> received(n_receive);
+      MPI_Alltoallv(targets.data(), send2.data(), offs2.data(), MPI_UNSIGNED, received.data(), receive2.data(),
+                    roffs2.data(), MPI_UNSIGNED, comm);
+      solver.receive_targets.clear();
+      for (int k = 0; k < n_receive; k += 2)
+        solver.receive_targets.emplace_back(received[k], received[k + 1]);
+      solver.send.resize(dest.size());
+      solver.receive.resize(solver.receive_targets.size());
+      solver.rows.resize(solver.blocks.size());
       for (unsigned int b = 0; b < solver.blocks.size(); ++b)
-        solver.grids[b].assign(std::size_t(solver.blocks[b]->n_x()) * solver.blocks[b]->n_y(), 0.);
-      (void)owned;
+        {
+          const auto &fd = *solver.blocks[b];
+          const auto  me = fd.this_rank();
+          solver.rows[b].assign(std::size_t(fd.n_x()) * (fd.row_begin(me + 1) - fd.row_begin(me)), 0.);
+        }
     }
   };
 
@@ -206,7 +242,7 @@ namespace dlmfd
             pencil[d].P.add(1. / (2. * c * dt), pencil[d].Q);
           }
         solver->blocks.push_back(std::make_unique<FastDiagonalisation>());
-        solver->blocks.back()->initialize(pencil[0], pencil[1], c);
+        solver->blocks.back()->initialize(pencil[0], pencil[1], c, mesh.communicator());
       }
     const IndexSet &owned = dofs.locally_owned_dofs();
     for (const auto &n : nodal)
@@ -215,13 +251,12 @@ namespace dlmfd
         if (n.free)
           {
             const GridLine &lx = lines[n.component][0], &ly = lines[n.component][1];
-            solver->owned_free.push_back(
-              {local, n.component, unsigned(lx.free_index[n.i]) + lx.n_free() * unsigned(ly.free_index[n.j])});
+            solver->owned_free.push_back({local, n.component, unsigned(lx.free_index[n.i]), unsigned(ly.free_index[n.j])});
           }
         else
           solver->owned_fixed.emplace_back(local, 1. / A.diag_element(n.dof));
       }
-    builder.finish(*solver, owned);
+    builder.finish(*solver);
     solver->check_against(A, owned, mesh.communicator());
     return solver;
   }
@@ -249,7 +284,7 @@ namespace dlmfd
     y.Q = line_pressure_average(lines[0][1]);
     std::unique_ptr<GridSolver> solver(new GridSolver());
     solver->blocks.push_back(std::make_unique<FastDiagonalisation>());
-    solver->blocks.back()->initialize(x, y, 1.);
+    solver->blocks.back()->initialize(x, y, 1., mesh.communicator());
 
     const IndexSet                      &owned = dof_p.locally_owned_dofs();
     std::vector<types::global_dof_index> dof(1);
@@ -262,11 +297,11 @@ namespace dlmfd
           if (!builder.grid_index(cell->center(), 0.5, ij))
             placed = false;
           else
-            solver->owned_free.push_back({unsigned(owned.index_within_set(dof[0])), 0u, ij[0] + builder.n_cells[0] * ij[1]});
+            solver->owned_free.push_back({unsigned(owned.index_within_set(dof[0])), 0u, ij[0], ij[1]});
         }
     if (!Utilities::MPI::min(placed ? 1 : 0, mesh.communicator()))
       return nullptr;
-    builder.finish(*solver, owned);
+    builder.finish(*solver);
     solver->check_against(S, owned, mesh.communicator());
     return solver;
   }
@@ -275,16 +310,21 @@ namespace dlmfd
   {
     const double *s = src.trilinos_vector()[0];
     double       *d = dst.trilinos_vector()[0];
-    for (std::size_t k = 0; k < owned_free.size(); ++k)
-      send[k] = s[owned_free[k].local];
-    MPI_Allgatherv(send.data(), int(send.size()), MPI_DOUBLE, receive.data(), counts.data(), offsets.data(),
-                   MPI_DOUBLE, comm);
-    for (std::size_t k = 0; k < all_free.size(); ++k)
-      grids[all_free[k].first][all_free[k].second] = receive[k];
+    for (std::size_t k = 0; k < send_order.size(); ++k)
+      send[k] = s[owned_free[send_order[k]].local];
+    MPI_Alltoallv(send.data(), send_counts.data(), send_offsets.data(), MPI_DOUBLE, receive.data(),
+                  receive_counts.data(), receive_offsets.data(), MPI_DOUBLE, comm);
+    for (std::size_t k = 0; k < receive_targets.size(); ++k)
+      rows[receive_targets[k].first][receive_targets[k].second] = receive[k];
     for (unsigned int b = 0; b < blocks.size(); ++b)
-      blocks[b]->solve(grids[b]);
-    for (const auto &f : owned_free)
-      d[f.local] = grids[f.block][f.point];
+      blocks[b]->solve_rows(rows[b]);
+    // and back to the owners
+    for (std::size_t k = 0; k < receive_targets.size(); ++k)
+      receive[k] = rows[receive_targets[k].first][receive_targets[k].second];
+    MPI_Alltoallv(receive.data(), receive_counts.data(), receive_offsets.data(), MPI_DOUBLE, send.data(),
+                  send_counts.data(), send_offsets.data(), MPI_DOUBLE, comm);
+    for (std::size_t k = 0; k < send_order.size(); ++k)
+      d[owned_free[send_order[k]].local] = send[k];
     for (const auto &[local, inverse_diagonal] : owned_fixed)
       d[local] = s[local] * inverse_diagonal;
   }

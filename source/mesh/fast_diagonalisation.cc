@@ -283,7 +283,7 @@ namespace dlmfd
 
     void plan(double *buffer)
     {
-      if (kind == Kind::dense)
+      if (kind == Kind::dense || n_other == 0)
         return;
       const int      size[1] = {int(n)};
       const int      howmany = int(n_other);
@@ -323,6 +323,8 @@ namespace dlmfd
     /// X <- V^T X along this direction (work: scratch of the array's size).
     void analysis(double *X, double *work) const
     {
+      if (n_other == 0)
+        return;
       switch (kind)
         {
           case Kind::sine:
@@ -343,6 +345,8 @@ namespace dlmfd
     /// X <- V X along this direction.
     void synthesis(double *X, double *work) const
     {
+      if (n_other == 0)
+        return;
       switch (kind)
         {
           case Kind::sine: // RODFT00 is 2 V
@@ -382,25 +386,36 @@ namespace dlmfd
   FastDiagonalisation::FastDiagonalisation()  = default;
   FastDiagonalisation::~FastDiagonalisation() = default;
 
-  void FastDiagonalisation::initialize(const LinePencil &x, const LinePencil &y, const double c_)
+  void FastDiagonalisation::initialize(const LinePencil &x, const LinePencil &y, const double c_, const MPI_Comm comm_)
   {
     AssertThrow(x.P.m() == x.Q.m() && y.P.m() == y.Q.m() && x.P.m() > 0 && y.P.m() > 0,
                 ExcMessage("FastDiagonalisation: P and Q of a direction must have the same size"));
-    c        = c_;
-    nx       = x.P.m();
-    ny       = y.P.m();
+    c          = c_;
+    comm       = comm_;
+    rank       = Utilities::MPI::this_mpi_process(comm);
+    n_ranks    = Utilities::MPI::n_mpi_processes(comm);
+    nx         = x.P.m();
+    ny         = y.P.m();
     x_pencil.P = x.P;
     x_pencil.Q = x.Q;
     y_pencil.P = y.P;
     y_pencil.Q = y.Q;
-    work.assign(std::size_t(nx) * ny, 0.);
-    std::vector<double> buffer(std::size_t(nx) * ny, 0.);
+    rows_of.resize(n_ranks + 1);
+    modes_of.resize(n_ranks + 1);
+    for (unsigned int r = 0; r <= n_ranks; ++r)
+      {
+        rows_of[r]  = static_cast<unsigned int>((std::size_t(ny) * r) / n_ranks);
+        modes_of[r] = static_cast<unsigned int>((std::size_t(nx) * r) / n_ranks);
+      }
+    const unsigned int my_rows = rows_of[rank + 1] - rows_of[rank], my_modes = modes_of[rank + 1] - modes_of[rank];
+    work.assign(std::max(std::size_t(nx) * my_rows, std::size_t(ny) * my_modes), 0.);
+    std::vector<double> buffer(work.size(), 0.);
 
     auto make_line = [&](const LinePencil &pencil, const bool along_x) {
       auto line     = std::make_unique<Line>();
       line->n       = pencil.P.m();
       line->along_x = along_x;
-      line->n_other = along_x ? ny : nx;
+      line->n_other = along_x ? my_rows : my_modes;
       const Sparse P(pencil.P), Q(pencil.Q);
       const unsigned int n = line->n;
       // the weights under which the trigonometric bases are orthogonal
@@ -426,32 +441,108 @@ namespace dlmfd
     x_line = make_line(x, true);
     y_line = make_line(y, false);
 
-    inverse_diagonal.assign(std::size_t(nx) * ny, 0.);
+    // the divisions of this rank's x modes, columns[kk + my_modes j]
     double largest = 0.;
     for (unsigned int l = 0; l < ny; ++l)
       for (unsigned int k = 0; k < nx; ++k)
         largest = std::max(largest, std::abs(x_line->p[k] * y_line->q[l] + x_line->q[k] * y_line->p[l]));
+    inverse_diagonal.assign(std::size_t(my_modes) * ny, 0.);
     null_modes = 0;
     for (unsigned int l = 0; l < ny; ++l)
       for (unsigned int k = 0; k < nx; ++k)
         {
-          const double d = x_line->p[k] * y_line->q[l] + x_line->q[k] * y_line->p[l];
-          if (std::abs(d) <= 1e-10 * largest)
-            ++null_modes;
-          else
-            inverse_diagonal[k + std::size_t(nx) * l] = 1. / (c * d);
+          const double d    = x_line->p[k] * y_line->q[l] + x_line->q[k] * y_line->p[l];
+          const bool   null = std::abs(d) <= 1e-10 * largest;
+          null_modes += null;
+          if (!null && k >= modes_of[rank] && k < modes_of[rank + 1])
+            inverse_diagonal[(k - modes_of[rank]) + std::size_t(my_modes) * l] = 1. / (c * d);
         }
+
+    // the transposes: this rank's rows x rank s's modes, and back
+    rows_to_modes_counts.assign(n_ranks, 0);
+    modes_to_rows_counts.assign(n_ranks, 0);
+    rows_to_modes_offsets.assign(n_ranks, 0);
+    modes_to_rows_offsets.assign(n_ranks, 0);
+    for (unsigned int r = 0; r < n_ranks; ++r)
+      {
+        rows_to_modes_counts[r] = int(my_rows * (modes_of[r + 1] - modes_of[r]));
+        modes_to_rows_counts[r] = int((rows_of[r + 1] - rows_of[r]) * my_modes);
+        if (r > 0)
+          {
+            rows_to_modes_offsets[r] = rows_to_modes_offsets[r - 1] + rows_to_modes_counts[r - 1];
+            modes_to_rows_offsets[r] = modes_to_rows_offsets[r - 1] + modes_to_rows_counts[r - 1];
+          }
+      }
+    if (n_ranks > 1)
+      {
+        columns.assign(std::size_t(my_modes) * ny, 0.);
+        send.assign(std::max(std::size_t(nx) * my_rows, columns.size()), 0.);
+        receive.assign(send.size(), 0.);
+      }
+  }
+
+  unsigned int FastDiagonalisation::row_owner(const unsigned int j) const
+  {
+    return static_cast<unsigned int>(std::upper_bound(rows_of.begin(), rows_of.end(), j) - rows_of.begin()) - 1;
+  }
+
+  void FastDiagonalisation::rows_to_modes(const std::vector<double> &rows) const
+  {
+    const unsigned int my_rows = rows_of[rank + 1] - rows_of[rank], my_modes = modes_of[rank + 1] - modes_of[rank];
+    std::size_t        k_send  = 0;
+    for (unsigned int s = 0; s < n_ranks; ++s)
+      for (unsigned int jl = 0; jl < my_rows; ++jl)
+        for (unsigned int k = modes_of[s]; k < modes_of[s + 1]; ++k)
+          send[k_send++] = rows[k + std::size_t(nx) * jl];
+    MPI_Alltoallv(send.data(), rows_to_modes_counts.data(), rows_to_modes_offsets.data(), MPI_DOUBLE, receive.data(),
+                  modes_to_rows_counts.data(), modes_to_rows_offsets.data(), MPI_DOUBLE, comm);
+    std::size_t k_receive = 0;
+    for (unsigned int r = 0; r < n_ranks; ++r)
+      for (unsigned int j = rows_of[r]; j < rows_of[r + 1]; ++j)
+        for (unsigned int kk = 0; kk < my_modes; ++kk)
+          columns[kk + std::size_t(my_modes) * j] = receive[k_receive++];
+  }
+
+  void FastDiagonalisation::modes_to_rows(std::vector<double> &rows) const
+  {
+    const unsigned int my_rows = rows_of[rank + 1] - rows_of[rank], my_modes = modes_of[rank + 1] - modes_of[rank];
+    std::size_t        k_send  = 0;
+    for (unsigned int r = 0; r < n_ranks; ++r)
+      for (unsigned int j = rows_of[r]; j < rows_of[r + 1]; ++j)
+        for (unsigned int kk = 0; kk < my_modes; ++kk)
+          send[k_send++] = columns[kk + std::size_t(my_modes) * j];
+    MPI_Alltoallv(send.data(), modes_to_rows_counts.data(), modes_to_rows_offsets.data(), MPI_DOUBLE, receive.data(),
+                  rows_to_modes_counts.data(), rows_to_modes_offsets.data(), MPI_DOUBLE, comm);
+    std::size_t k_receive = 0;
+    for (unsigned int s = 0; s < n_ranks; ++s)
+      for (unsigned int jl = 0; jl < my_rows; ++jl)
+        for (unsigned int k = modes_of[s]; k < modes_of[s + 1]; ++k)
+          rows[k + std::size_t(nx) * jl] = receive[k_receive++];
+  }
+
+  void FastDiagonalisation::solve_rows(std::vector<double> &X) const
+  {
+    const unsigned int my_rows = rows_of[rank + 1] - rows_of[rank];
+    AssertThrow(X.size() == std::size_t(nx) * my_rows,
+                ExcMessage("FastDiagonalisation::solve_rows: not this rank's rows"));
+    x_line->analysis(X.data(), work.data());
+    // one rank: the rows are the columns of all modes (the same layout)
+    std::vector<double> &C = n_ranks == 1 ? X : columns;
+    if (n_ranks > 1)
+      rows_to_modes(X);
+    y_line->analysis(C.data(), work.data());
+    for (std::size_t i = 0; i < C.size(); ++i)
+      C[i] *= inverse_diagonal[i];
+    y_line->synthesis(C.data(), work.data());
+    if (n_ranks > 1)
+      modes_to_rows(X);
+    x_line->synthesis(X.data(), work.data());
   }
 
   void FastDiagonalisation::solve(std::vector<double> &X) const
   {
-    AssertThrow(X.size() == std::size_t(nx) * ny, ExcMessage("FastDiagonalisation::solve: wrong array size"));
-    x_line->analysis(X.data(), work.data());
-    y_line->analysis(X.data(), work.data());
-    for (std::size_t i = 0; i < X.size(); ++i)
-      X[i] *= inverse_diagonal[i];
-    y_line->synthesis(X.data(), work.data());
-    x_line->synthesis(X.data(), work.data());
+    AssertThrow(n_ranks == 1, ExcMessage("FastDiagonalisation::solve: the whole grid on one rank only"));
+    solve_rows(X);
   }
 
   void FastDiagonalisation::apply(const std::vector<double> &X, std::vector<double> &Y) const

@@ -3,10 +3,10 @@
 // diffusion step M/dt + c K of a Q1 field (one solve per velocity
 // component) and the projection's B M_L^-1 B^T on the P0 pressure.
 //
-// Every rank gathers the free entries of the whole field (one allgather:
-// the transforms need whole grid lines), solves the whole grid and keeps
-// its owned entries. Constrained DoFs, whose rows the assembly leaves
-// diagonal, are divided by that diagonal.
+// Each free DoF is sent to the rank that holds its grid row (one
+// all-to-all), the grid is solved row-distributed (see there) and the
+// results go back to the DoFs' owners. Constrained DoFs, whose rows the
+// assembly leaves diagonal, are divided by that diagonal.
 //
 // The factories return null where the operator is not a tensor product on
 // the free nodes (a mesh that is not a uniform box, or constraints that do
@@ -68,20 +68,23 @@ namespace dlmfd
     MPI_Comm comm = MPI_COMM_SELF;
     /// One solve per block (velocity component, or the one scalar field).
     std::vector<std::unique_ptr<FastDiagonalisation>> blocks;
-    /// This rank's owned free DoFs: position in the local array, block, grid point.
+    /// This rank's owned free DoFs: position in the local array, block, and
+    /// grid point (i, j) among the block's free points.
     struct FreeDof
     {
-      unsigned int local, block, point;
+      unsigned int local, block, i, j;
     };
     std::vector<FreeDof> owned_free;
     /// Owned constrained DoFs: position in the local array and 1/A_ii.
     std::vector<std::pair<unsigned int, double>> owned_fixed;
-    /// The (block, grid point) of every rank's free DoFs, in rank order, and the counts.
-    std::vector<std::pair<unsigned int, unsigned int>> all_free;
-    std::vector<int>                                   counts, offsets;
+    /// owned_free in the order of the ranks they go to, the counts of the
+    /// exchange, and where the received entries go (block, position in its rows).
+    std::vector<unsigned int>                          send_order;
+    std::vector<int>                                   send_counts, send_offsets, receive_counts, receive_offsets;
+    std::vector<std::pair<unsigned int, unsigned int>> receive_targets;
     double                                             relative_residual = 1.;
     mutable std::vector<double>                        send, receive;
-    mutable std::vector<std::vector<double>>           grids;
+    mutable std::vector<std::vector<double>>           rows; // per block: this rank's grid rows
 
     template <int dim>
     friend struct GridSolverBuilder;

@@ -25,8 +25,15 @@
 // like the nodal Neumann matrices, so DCT-I on the cells fits both.
 //
 // Arrays are indexed X[i + n_x j] over the free points of the two directions.
+//
+// In parallel the rows j are split in contiguous ranges over the ranks: a
+// rank transforms its rows along x, the array is transposed (one
+// all-to-all) so that it holds whole columns of a range of x modes, which
+// it transforms along y, divides and transforms back; a second all-to-all
+// returns the rows. The work and the memory per rank fall with the ranks.
 #pragma once
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/lac/full_matrix.h>
 
 #include <memory>
@@ -78,13 +85,24 @@ namespace dlmfd
     FastDiagonalisation(const FastDiagonalisation &) = delete;
     FastDiagonalisation &operator=(const FastDiagonalisation &) = delete;
 
-    /// A = c (x.P (x) y.Q + x.Q (x) y.P).
-    void initialize(const LinePencil &x, const LinePencil &y, double c);
+    /// A = c (x.P (x) y.Q + x.Q (x) y.P), the rows split over @p comm.
+    void initialize(const LinePencil &x, const LinePencil &y, double c, MPI_Comm comm = MPI_COMM_SELF);
 
     unsigned int n_x() const { return nx; }
     unsigned int n_y() const { return ny; }
 
-    /// X <- A^+ X (the pseudo-inverse: null modes are set to 0).
+    /// The rows j of rank r: [row_begin(r), row_begin(r + 1)).
+    unsigned int row_begin(unsigned int rank) const { return rows_of[rank]; }
+    /// The rank whose rows hold row j.
+    unsigned int row_owner(unsigned int j) const;
+    /// This rank's rank.
+    unsigned int this_rank() const { return rank; }
+
+    /// X <- A^+ X on this rank's rows, X[i + n_x (j - row_begin(rank))]
+    /// (the pseudo-inverse: null modes are set to 0). Collective.
+    void solve_rows(std::vector<double> &X) const;
+
+    /// X <- A^+ X on the whole grid (a serial solver only).
     void solve(std::vector<double> &X) const;
 
     /// Y = A X (the tensor-product operator itself, for checks).
@@ -103,8 +121,15 @@ namespace dlmfd
     LinePencil            x_pencil, y_pencil;
     double                c = 1.;
     unsigned int          nx = 0, ny = 0;
-    std::vector<double>   inverse_diagonal; // 1/(c (p_k q_l + q_k p_l)), 0 on null modes
+    MPI_Comm              comm = MPI_COMM_SELF;
+    unsigned int          rank = 0, n_ranks = 1;
+    std::vector<unsigned int> rows_of, modes_of; // row ranges, x-mode ranges per rank
+    std::vector<double>   inverse_diagonal;       // 1/(c (p_k q_l + q_k p_l)) of this rank's modes, 0 on null modes
     unsigned int          null_modes = 0;
-    mutable std::vector<double> work;
+    std::vector<int>      rows_to_modes_counts, rows_to_modes_offsets, modes_to_rows_counts, modes_to_rows_offsets;
+    mutable std::vector<double> work, columns, send, receive;
+
+    void rows_to_modes(const std::vector<double> &rows) const;
+    void modes_to_rows(std::vector<double> &rows) const;
   };
 } // namespace dlmfd
