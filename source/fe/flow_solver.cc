@@ -309,6 +309,13 @@ namespace dlmfd
       local_T_old(fe_values_T.dofs_per_cell), cell_rhs(n);
     std::vector<types::global_dof_index> dofs_u(n);
     const std::vector<unsigned int>      component = shape_components(fe_u);
+    // the rows of M/dt - A/(2Re), each entry formed once here rather than per
+    // cell (the same doubles), without the zero cross-component entries
+    const auto explicit_rows = nonzero_rows(local_mass, local_stiffness, dt, -0.5 * nu);
+    // (fe_values is set on a rank's first cell: a rank without cells has no table)
+    const bool            has_cells = velocity_cells->n_cells() > 0;
+    const ShapeTable<dim> shapes   = has_cells ? ShapeTable<dim>(fe_values) : ShapeTable<dim>();
+    const ShapeTable<dim> shapes_T = has_cells ? ShapeTable<dim>(fe_values_T) : ShapeTable<dim>();
 
     unsigned int k = 0; // the cell's row in the tables
     for (const auto &cell : dof_u.active_cell_iterators())
@@ -318,12 +325,12 @@ namespace dlmfd
           velocity_cells->get(u_nm1_array, k, local_u_old);
           temperature_cells->get(T_n_array, k, local_T);
           temperature_cells->get(T_nm1_array, k, local_T_old);
-          vector_values(fe_values, component, local_u, u_n);
-          vector_values(fe_values, component, local_u_old, u_nm1);
-          vector_gradients(fe_values, component, local_u, grad_u_n);
-          vector_gradients(fe_values, component, local_u_old, grad_u_nm1);
-          scalar_values(fe_values_T, local_T, T_n);
-          scalar_values(fe_values_T, local_T_old, T_nm1);
+          vector_values(shapes, component, local_u, u_n);
+          vector_values(shapes, component, local_u_old, u_nm1);
+          vector_gradients(shapes, component, local_u, grad_u_n);
+          vector_gradients(shapes, component, local_u_old, grad_u_nm1);
+          scalar_values(shapes_T, local_T, T_n);
+          scalar_values(shapes_T, local_T_old, T_nm1);
           if (!momentum_source_value)
             {
               fe_points.reinit(cell);
@@ -334,8 +341,8 @@ namespace dlmfd
           for (unsigned int i = 0; i < n; ++i)
             {
               double s = 0;
-              for (unsigned int j = 0; j < n; ++j)
-                s += (local_mass(i, j) / dt - 0.5 * nu * local_stiffness(i, j)) * local_u(j);
+              for (const auto &[j, a] : explicit_rows[i])
+                s += a * local_u(j);
               cell_rhs(i) = s;
             }
           // + 1/2 (3 G^n - G^{n-1}) + f, G = -u.grad u - (Gr/Re^2) T g/|g|  (49)
@@ -348,7 +355,7 @@ namespace dlmfd
                 rhs[d] += f[q][d];
               // rhs . phi_i: phi_i has the one component component[i]
               for (unsigned int i = 0; i < n; ++i)
-                cell_rhs(i) += rhs[component[i]] * fe_values.shape_value(i, q) * fe_values.JxW(q);
+                cell_rhs(i) += rhs[component[i]] * shapes.shape_value(i, q) * shapes.JxW(q);
             }
           if (velocity_cells->is_interior(k))
             velocity_cells->add(cell_rhs, k, rhs_array);

@@ -196,6 +196,12 @@ namespace dlmfd
     const std::vector<unsigned int>      velocity_component = shape_components(velocity.dof_handler->get_fe());
     if (heat_source_value)
       std::fill(Q.begin(), Q.end(), (*heat_source_value)[0]);
+    // the rows of M/dt - (1 - theta) kappa A, each entry formed once here
+    const auto explicit_rows = nonzero_rows(local_mass, local_stiffness, dt, -(1. - theta) * kappa);
+    // (fe_values is set on a rank's first cell: a rank without cells has no table)
+    const bool            has_cells = temperature_cells->n_cells() > 0;
+    const ShapeTable<dim> shapes   = has_cells ? ShapeTable<dim>(fe_values) : ShapeTable<dim>();
+    const ShapeTable<dim> shapes_u = has_cells ? ShapeTable<dim>(fe_values_u) : ShapeTable<dim>();
 
     unsigned int k = 0; // the cell's row in the tables
     for (const auto &cell : dof_T.active_cell_iterators())
@@ -205,17 +211,17 @@ namespace dlmfd
           velocity_cells->get(u_nm1_array, k, local_u_old);
           temperature_cells->get(T_n_array, k, local_T);
           temperature_cells->get(T_nm1_array, k, local_T_old);
-          vector_values(fe_values_u, velocity_component, local_u, u_n);
-          vector_values(fe_values_u, velocity_component, local_u_old, u_nm1);
+          vector_values(shapes_u, velocity_component, local_u, u_n);
+          vector_values(shapes_u, velocity_component, local_u_old, u_nm1);
           if (conservative)
             {
-              scalar_values(fe_values, local_T, T_n_values);
-              scalar_values(fe_values, local_T_old, T_nm1_values);
+              scalar_values(shapes, local_T, T_n_values);
+              scalar_values(shapes, local_T_old, T_nm1_values);
             }
           else
             {
-              scalar_gradients(fe_values, local_T, grad_T_n);
-              scalar_gradients(fe_values, local_T_old, grad_T_nm1);
+              scalar_gradients(shapes, local_T, grad_T_n);
+              scalar_gradients(shapes, local_T_old, grad_T_nm1);
             }
           if (!heat_source_value)
             {
@@ -226,8 +232,8 @@ namespace dlmfd
           for (unsigned int i = 0; i < n; ++i)
             {
               double s = 0;
-              for (unsigned int j = 0; j < n; ++j)
-                s += (local_mass(i, j) / dt - (1. - theta) * kappa * local_stiffness(i, j)) * local_T(j);
+              for (const auto &[j, a] : explicit_rows[i])
+                s += a * local_T(j);
               cell_rhs(i) = s;
             }
           for (unsigned int q = 0; q < n_q; ++q)
@@ -239,14 +245,14 @@ namespace dlmfd
                   // sums to zero over all Y, whatever div u is
                   const Tensor<1, dim> flux = 1.5 * T_n_values[q] * u_n[q] - 0.5 * T_nm1_values[q] * u_nm1[q];
                   for (unsigned int i = 0; i < n; ++i)
-                    cell_rhs(i) += (flux * fe_values.shape_grad(i, q) + Q[q] * fe_values.shape_value(i, q)) *
-                                   fe_values.JxW(q);
+                    cell_rhs(i) += (flux * shapes.shape_grad(i, q) + Q[q] * shapes.shape_value(i, q)) *
+                                   shapes.JxW(q);
                 }
               else
                 {
                   const double f = -(1.5 * (u_n[q] * grad_T_n[q]) - 0.5 * (u_nm1[q] * grad_T_nm1[q])) + Q[q];
                   for (unsigned int i = 0; i < n; ++i)
-                    cell_rhs(i) += f * fe_values.shape_value(i, q) * fe_values.JxW(q);
+                    cell_rhs(i) += f * shapes.shape_value(i, q) * shapes.JxW(q);
                 }
             }
           if (temperature_cells->is_interior(k))
