@@ -215,13 +215,15 @@ namespace dlmfd
       p.assign(n, 0.);
       q.assign(n, 0.);
       std::vector<double> y;
-      double              scale = 0.;
-      for (const auto &row : P.rows)
-        for (const auto &e : row)
-          scale = std::max(scale, std::abs(e.second));
-      for (const auto &row : Q.rows)
-        for (const auto &e : row)
-          scale = std::max(scale, std::abs(e.second));
+      // each matrix against its own size: P and Q may differ by many orders
+      auto largest_entry = [](const Sparse &A) {
+        double m = 0.;
+        for (const auto &row : A.rows)
+          for (const auto &e : row)
+            m = std::max(m, std::abs(e.second));
+        return m;
+      };
+      const double scale_P = largest_entry(P), scale_Q = largest_entry(Q);
       for (unsigned int c = 0; c < n; ++c)
         {
           const double *v  = &V[std::size_t(c) * n];
@@ -241,7 +243,7 @@ namespace dlmfd
                   r2 += std::pow(y[j] - sigma * weight[j] * v[j], 2);
                   v2 += v[j] * v[j];
                 }
-              if (std::sqrt(r2) > 1e-11 * scale * std::sqrt(v2))
+              if (std::sqrt(r2) > 1e-11 * (A == &P ? scale_P : scale_Q) * std::sqrt(v2))
                 return false;
               (A == &P ? p : q)[c] = vAv;
             }
