@@ -172,8 +172,7 @@ namespace dlmfd
       viscous_preconditioner.initialize(
         viscous_matrix, dt * nu / std::pow(mesh.cell_size(), 2), constant_modes,
         GridSolver::diffusion(dof_u, constraints_u, mesh, viscous_matrix, dt, 0.5 * nu,
-                              parameters.fe.mass_matrix == FE::MassMatrix::lumped,
-                              parameters.fe.quadrature == FE::Quadrature::trapezoidal));
+                              parameters.fe.mass_matrix == FE::MassMatrix::lumped));
     }
     // B M_L^-1 B^T of a uniform box: the fast diagonalisation solves it
     pressure_grid = GridSolver::pressure(dof_p, dof_u, constraints_u, mesh, pressure_poisson);

@@ -215,8 +215,7 @@ namespace dlmfd
   template <int dim>
   std::unique_ptr<GridSolver> GridSolver::diffusion(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
                                                     const FluidMesh<dim> &mesh, const TrilinosWrappers::SparseMatrix &A,
-                                                    const double dt, const double c, const bool lumped_mass,
-                                                    const bool trapezoidal)
+                                                    const double dt, const double c, const bool lumped_mass)
   {
     GridSolverBuilder<dim> builder(mesh);
     if (!builder.is_uniform_box() || c <= 0.)
@@ -231,7 +230,6 @@ namespace dlmfd
     // M/dt + c (K_x M_y + M_x K_y) = c ((K + M/(2 c dt))_x M_y + M_x (K + M/(2 c dt))_y)
     // exactly when the stiffness' transverse mass is the mass (Gauss and
     // consistent, or trapezoidal and lumped); else M stands in for it
-    (void)trapezoidal;
     for (const auto &l : lines)
       {
         LinePencil pencil[dim];
@@ -352,7 +350,7 @@ namespace dlmfd
 
   template std::unique_ptr<GridSolver> GridSolver::diffusion(const DoFHandler<2> &, const AffineConstraints<double> &,
                                                              const FluidMesh<2> &, const TrilinosWrappers::SparseMatrix &,
-                                                             double, double, bool, bool);
+                                                             double, double, bool);
   template std::unique_ptr<GridSolver> GridSolver::pressure(const DoFHandler<2> &, const DoFHandler<2> &,
                                                             const AffineConstraints<double> &, const FluidMesh<2> &,
                                                             const TrilinosWrappers::SparseMatrix &);

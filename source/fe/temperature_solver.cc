@@ -106,8 +106,7 @@ namespace dlmfd
     using FE = FiniteElementParameters;
     preconditioner.initialize(system_matrix, dt * kappa / std::pow(mesh.cell_size(), 2), {},
                               GridSolver::diffusion(dof_T, constraints_T, mesh, system_matrix, dt, theta * kappa,
-                                                    parameters.fe.mass_matrix == FE::MassMatrix::lumped,
-                                                    parameters.fe.quadrature == FE::Quadrature::trapezoidal));
+                                                    parameters.fe.mass_matrix == FE::MassMatrix::lumped));
   }
 
   template <int dim>

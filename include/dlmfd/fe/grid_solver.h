@@ -37,12 +37,13 @@ namespace dlmfd
   {
   public:
     /// M/dt + c K of a Q1 field (FE_Q or FE_Q^dim) with the matrix @p A
-    /// assembled from them: @p lumped_mass for M (else consistent),
-    /// @p trapezoidal for K's quadrature (else 2x2 Gauss).
+    /// assembled from them, @p lumped_mass for M (else consistent). The
+    /// stiffness' transverse mass is taken to be M: exact for Gauss with a
+    /// consistent M and for the trapezoidal rule with a lumped one.
     template <int dim>
     static std::unique_ptr<GridSolver> diffusion(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
                                                  const FluidMesh<dim> &mesh, const TrilinosWrappers::SparseMatrix &A,
-                                                 double dt, double c, bool lumped_mass, bool trapezoidal);
+                                                 double dt, double c, bool lumped_mass);
 
     /// B M_L^-1 B^T (the matrix @p S) of the P0 pressure @p dof_p, with the
     /// velocity's DoFs and constraints (its fixed nodes are not corrected).
