@@ -110,47 +110,59 @@ TEST(FastDiagonalisation, InvertsTheDiffusionOperatorForEveryKindOfLineEnd)
     }
 }
 
+namespace
+{
+  /// The Q1-P0 pressure operator L (x) N + N (x) L of an nx x ny cell box
+  /// (fixed velocity at the walls of a non-periodic direction).
+  void initialize_pressure(FastDiagonalisation &fd, const unsigned int nx, const unsigned int ny, const Ends ends_x)
+  {
+    const double   h  = 1. / nx;
+    const GridLine lx = make_line(nx, h, ends_x), ly = make_line(ny, h, Ends::fixed);
+    fd.initialize({line_pressure_difference(lx), line_pressure_average(lx)},
+                  {line_pressure_difference(ly), line_pressure_average(ly)}, 1.);
+  }
+
+  /// |A A^+ b - b| / |b| for a consistent right-hand side b = A z.
+  double consistent_residual(const FastDiagonalisation &fd)
+  {
+    std::vector<double> b, x, r;
+    fd.apply(pseudo_random(std::size_t(fd.n_x()) * fd.n_y()), b);
+    x = b;
+    fd.solve(x);
+    fd.apply(x, r);
+    return relative_difference(r, b);
+  }
+
+  double largest_entry(const std::vector<double> &v)
+  {
+    double m = 0;
+    for (const double e : v)
+      m = std::max(m, std::abs(e));
+    return m;
+  }
+} // namespace
+
 TEST(FastDiagonalisation, PseudoInvertsTheClosedBoxPressureOperatorWithItsTwoNullModes)
 {
   // B M_L^-1 B^T of Q1-P0 with no-slip walls: L (x) N + N (x) L on the
   // cells; null modes: the constant and the checkerboard
-  const double        h = 1. / 10;
-  const GridLine      lx = make_line(10, h, Ends::fixed), ly = make_line(7, h, Ends::fixed);
-  LinePencil          x{line_pressure_difference(lx), line_pressure_average(lx)};
-  LinePencil          y{line_pressure_difference(ly), line_pressure_average(ly)};
   FastDiagonalisation fd;
-  fd.initialize(x, y, 1.);
+  initialize_pressure(fd, 10, 7, Ends::fixed);
   EXPECT_EQ(fd.transform_names(), "DCT-I x DCT-I");
   EXPECT_EQ(fd.n_null_modes(), 2u);
-  // a consistent right-hand side b = A z: A A^+ b = b
-  std::vector<double> b, y_, r;
-  fd.apply(pseudo_random(10 * 7), b);
-  y_ = b;
-  fd.solve(y_);
-  fd.apply(y_, r);
-  EXPECT_LT(relative_difference(r, b), 1e-11);
-  // the constant is a null vector of the operator and of its pseudo-inverse
+  EXPECT_LT(consistent_residual(fd), 1e-11);
+  // the constant is a null vector of the operator (the solve is a
+  // generalised inverse: its result may carry null components, which the
+  // callers filter, as they filter the right-hand side)
   std::vector<double> one(10 * 7, 1.), image;
   fd.apply(one, image);
-  double largest = 0;
-  for (const double v : image)
-    largest = std::max(largest, std::abs(v));
-  EXPECT_LT(largest, 1e-12);
+  EXPECT_LT(largest_entry(image), 1e-12);
 }
 
 TEST(FastDiagonalisation, PeriodicPressureOperatorIsDiagonalisedByFourierAndCosine)
 {
-  const double        h  = 1. / 8;
-  const GridLine      lx = make_line(8, h, Ends::periodic), ly = make_line(6, h, Ends::fixed);
-  LinePencil          x{line_pressure_difference(lx), line_pressure_average(lx)};
-  LinePencil          y{line_pressure_difference(ly), line_pressure_average(ly)};
   FastDiagonalisation fd;
-  fd.initialize(x, y, 1.);
+  initialize_pressure(fd, 8, 6, Ends::periodic);
   EXPECT_EQ(fd.transform_names(), "Fourier x DCT-I");
-  std::vector<double> b, z, r;
-  fd.apply(pseudo_random(8 * 6), b);
-  z = b;
-  fd.solve(z);
-  fd.apply(z, r);
-  EXPECT_LT(relative_difference(r, b), 1e-11);
+  EXPECT_LT(consistent_residual(fd), 1e-11);
 }

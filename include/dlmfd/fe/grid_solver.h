@@ -52,7 +52,7 @@ namespace dlmfd
                                                 const AffineConstraints<double> &constraints_u,
                                                 const FluidMesh<dim> &mesh, const TrilinosWrappers::SparseMatrix &S);
 
-    /// dst = A^-1 src (a pseudo-inverse on the pressure's null vectors).
+    /// dst = A^-1 src (a generalised inverse on the pressure's null vectors).
     void vmult(TrilinosWrappers::MPI::Vector &dst, const TrilinosWrappers::MPI::Vector &src) const;
 
     /// Whether the solve is A's inverse to round-off (see above).

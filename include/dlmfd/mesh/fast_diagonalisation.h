@@ -13,7 +13,9 @@
 // p, V^T Q V = diag q), so A = (V_x (x) V_y)^-T diag(c (p_k q_l + q_k p_l))
 // (V_x (x) V_y)^-1 and A^-1 is two transforms per direction and a
 // division. Null modes (the pressure's constant and checkerboard, where
-// p_k q_l + q_k p_l = 0) get 0: the pseudo-inverse.
+// p_k q_l + q_k p_l = 0) get 0: a generalised inverse, which solves A x = b
+// for any b in the range of A (V is not orthogonal, so x may carry null
+// components: the callers filter the null vectors out of x and of b).
 //
 // The basis of a direction is a sine (DST-I: both ends fixed), cosine
 // (DCT-I: both ends free) or Fourier (periodic) transform done by FFTW in
@@ -99,7 +101,7 @@ namespace dlmfd
     unsigned int this_rank() const { return rank; }
 
     /// X <- A^+ X on this rank's rows, X[i + n_x (j - row_begin(rank))]
-    /// (the pseudo-inverse: null modes are set to 0). Collective.
+    /// (a generalised inverse: the null modes are divided by nothing, set to 0). Collective.
     void solve_rows(std::vector<double> &X) const;
 
     /// X <- A^+ X on the whole grid (a serial solver only).
@@ -111,7 +113,7 @@ namespace dlmfd
     /// The transform of each direction, e.g. "DST-I x DCT-I", "dense x dense".
     std::string transform_names() const;
 
-    /// How many modes the pseudo-inverse leaves out.
+    /// How many modes the solve leaves out.
     unsigned int n_null_modes() const { return null_modes; }
 
     struct Line; // one direction's transform (defined in the .cc)
