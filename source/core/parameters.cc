@@ -448,6 +448,14 @@ namespace dlmfd
                       "Mean cell size of the disk mesh carrying T_s and lambda_T, in fluid cell "
                       "sizes h (the rule of 'disk element size'). Larger than h keeps the Uzawa "
                       "iteration well conditioned.");
+    prm.declare_entry("solid element", "polygon Q1", Patterns::Selection("polygon Q1|curved Q1|curved Q2"),
+                      "Element of T_s and lambda_T on the solid mesh: polygon Q1 (straight cells: "
+                      "the inscribed polygon, 2.5 % less area than the disk at 48 cells), curved Q1 "
+                      "(the surface cells on the circle, MappingQ(2); the mapped Q1 space no longer "
+                      "holds the linear functions, so k_e and k_d of (81)/(83) part) or curved Q2 "
+                      "(the same cells, isoparametric Q2: the whole disk and the linear functions; "
+                      "the Gauss rule is then QGauss(3), the trapezoidal rule the nodal Gauss-Lobatto "
+                      "rule of the Q2 nodes).");
     prm.declare_entry("solid multiplier quadrature", "trapezoidal", Patterns::Selection("trapezoidal|gauss"),
                       "Rule on the solid mesh for the lambda_T terms of (63)-(67): trapezoidal (the "
                       "paper's collocation-point-like scheme: T_s = T_f at the mesh nodes) or gauss "
@@ -591,6 +599,12 @@ namespace dlmfd
     heat_capacity_ratio = prm.get_double("heat capacity ratio");
     solid_heat_source   = prm.get_double("solid heat source");
     solid_element_size  = prm.get_double("solid element size");
+    {
+      const std::string element = prm.get("solid element");
+      solid_element = element == "polygon Q1" ? SolidElement::polygon_q1 :
+                      element == "curved Q1"  ? SolidElement::curved_q1 :
+                                                SolidElement::curved_q2;
+    }
     solid_quadrature    = prm.get("solid multiplier quadrature") == "trapezoidal" ? MultiplierQuadrature::trapezoidal :
                                                                                     MultiplierQuadrature::gauss;
     solid_preconditioner = prm.get("solid multiplier preconditioner") == "particle" ?

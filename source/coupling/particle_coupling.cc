@@ -304,18 +304,24 @@ namespace dlmfd
     };
 
     /// Adds the particle index per cell to @p out, writes it as @p name in
-    /// @p directory and rewrites the PVD series @p pvd_name.
+    /// @p directory and rewrites the PVD series @p pvd_name. With a
+    /// @p mapping, each cell is drawn through it in @p subdivisions pieces
+    /// per direction (a curved Q2 solid mesh); else its vertices only.
     template <int dim>
     void write_lagrangian_vtu(PeriodicDataOut<dim> &out, const Triangulation<dim, 2> &tria,
                               const GeometryParameters &geometry, const std::string &directory,
                               const std::string &name, const std::string &pvd_name, const double time,
-                              std::vector<std::pair<double, std::string>> &series)
+                              std::vector<std::pair<double, std::string>> &series,
+                              const Mapping<dim, 2> *mapping = nullptr, const unsigned int subdivisions = 1)
     {
       Vector<float> id(tria.n_active_cells());
       for (const auto &cell : tria.active_cell_iterators())
         id[cell->active_cell_index()] = cell->material_id();
       out.add_data_vector(id, "particle");
-      out.build_patches();
+      if (mapping)
+        out.build_patches(*mapping, subdivisions, DataOut<dim, 2>::curved_inner_cells);
+      else
+        out.build_patches();
       if (geometry.periodic_in_x)
         out.wrap_into_period(geometry.length);
       std::ofstream f(directory + "/" + name);
@@ -358,9 +364,11 @@ namespace dlmfd
         out.attach_dof_handler(solid->mesh().dof_handler());
         out.add_data_vector(solid->temperature(), "T_s");
         out.add_data_vector(solid->multiplier(), "lambda_T");
-        write_lagrangian_vtu(out, solid->mesh().triangulation(), parameters.geometry, directory,
+        const auto &mesh = solid->mesh();
+        const bool  q2   = mesh.fe().degree > 1;
+        write_lagrangian_vtu(out, mesh.triangulation(), parameters.geometry, directory,
                              std::string("particle_solids_") + number + ".vtu", "particle_solids.pvd", time,
-                             solid_series);
+                             solid_series, q2 ? &mesh.mapping() : nullptr, mesh.fe().degree);
       }
   }
 } // namespace dlmfd

@@ -27,6 +27,17 @@ namespace dlmfd
       q.quadrature         = p.solid_quadrature;
       return q;
     }
+
+    LagrangianMesh<2, 2>::Geometry solid_geometry(const ParticleParameters &p)
+    {
+      return p.solid_element == ParticleParameters::SolidElement::polygon_q1 ? LagrangianMesh<2, 2>::Geometry::polygon :
+                                                                                LagrangianMesh<2, 2>::Geometry::curved;
+    }
+
+    unsigned int solid_degree(const ParticleParameters &p)
+    {
+      return p.solid_element == ParticleParameters::SolidElement::curved_q2 ? 2 : 1;
+    }
   } // namespace
 
   SolidTemperature::SolidTemperature(const std::vector<Particle> &particles, const Parameters &parameters,
@@ -37,7 +48,8 @@ namespace dlmfd
     , field(fluid_temperature.multiplier_field())
     , locator(locator)
     , comm(comm)
-    , disk(particles, solid_mesh_parameters(parameters.particles), h, 1, LagrangianMesh<2, 2>::Geometry::polygon)
+    , disk(particles, solid_mesh_parameters(parameters.particles), h, 1, solid_geometry(parameters.particles),
+           solid_degree(parameters.particles))
     , dt(parameters.time.time_step)
   {
     fluid_heat_source = make_function<2>(parameters.sources.heat_source, 1, "sources/heat source");
@@ -98,8 +110,8 @@ namespace dlmfd
     solid_system.reinit(pattern);
     coupling_mass.reinit(pattern);
 
-    // M_s and A_s: consistent Q1 on the disk mesh (independent of where the particle is)
-    const QGauss<2>      quadrature(2);
+    // M_s and A_s: consistent on the disk mesh (independent of where the particle is)
+    const QGauss<2>      quadrature(disk.gauss_points());
     FEValues<2, 2>       values(disk.mapping(), disk.fe(), quadrature, update_values | update_gradients | update_JxW_values);
     const unsigned int   k = disk.fe().n_dofs_per_cell();
     FullMatrix<double>   local_mass(k, k), local_stiffness(k, k);
@@ -207,7 +219,7 @@ namespace dlmfd
     b_s.add(-(1. - parameters.fe.temperature_theta) * pp.excess_conductivity() / parameters.physics.peclet, scratch);
     // + int (Q_s - Q_f) psi at the mid-step time, as the fluid's source in (60)
     fluid_heat_source->set_time(time - 0.5 * dt);
-    const QGauss<2>    quadrature(2);
+    const QGauss<2>    quadrature(disk.gauss_points());
     FEValues<2, 2>     values(disk.mapping(), disk.fe(), quadrature,
                           update_values | update_quadrature_points | update_JxW_values);
     const unsigned int k = disk.fe().n_dofs_per_cell();
@@ -456,7 +468,7 @@ namespace dlmfd
   SolidTemperature::extrapolated_integral(const std::function<double(const Point<2> &, unsigned int)> &f) const
   {
     std::vector<double> result(disk.n_particles(), 0.);
-    const QGauss<2>     quadrature(2);
+    const QGauss<2>     quadrature(disk.gauss_points());
     FEValues<2, 2>      values(disk.mapping(), disk.fe(), quadrature,
                           update_values | update_quadrature_points | update_JxW_values);
     std::vector<double> now(quadrature.size()), old(quadrature.size());
@@ -489,7 +501,7 @@ namespace dlmfd
   {
     // int_dP n_y T_s = int_P dT_s/dy (divergence theorem on the disk mesh)
     std::vector<double>         result(disk.n_particles(), 0.);
-    const QGauss<2>             quadrature(2);
+    const QGauss<2>             quadrature(disk.gauss_points());
     FEValues<2, 2>              values(disk.mapping(), disk.fe(), quadrature, update_gradients | update_JxW_values);
     std::vector<Tensor<1, 2>>   gradient(quadrature.size());
     for (const auto &cell : disk.dof_handler().active_cell_iterators())

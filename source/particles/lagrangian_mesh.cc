@@ -76,7 +76,8 @@ namespace dlmfd
   template <int dim, int spacedim>
   LagrangianMesh<dim, spacedim>::LagrangianMesh(const std::vector<Particle> &particles,
                                                 const ParticleParameters    &parameters, const double h,
-                                                const unsigned int n_components, const Geometry geometry)
+                                                const unsigned int n_components, const Geometry geometry,
+                                                const unsigned int degree)
     : geometry(geometry)
     , n_particle(particles.size())
   {
@@ -101,12 +102,15 @@ namespace dlmfd
     else
       cell_mapping = std::make_unique<MappingQ1<dim, spacedim>>();
 
-    finite_element = std::make_unique<FESystem<dim, spacedim>>(FE_Q<dim, spacedim>(1), n_components);
+    AssertThrow(degree == 1 || degree == 2, ExcMessage("Lagrangian mesh: element degree 1 or 2"));
+    finite_element = std::make_unique<FESystem<dim, spacedim>>(FE_Q<dim, spacedim>(degree), n_components);
     dofs.reinit(tria);
     dofs.distribute_dofs(*finite_element);
-    rule = parameters.quadrature == ParticleParameters::MultiplierQuadrature::trapezoidal ?
-             Quadrature<dim>(QTrapezoid<dim>()) :
-             Quadrature<dim>(QGauss<dim>(2));
+    // the nodal rule (one shape per point: a diagonal multiplier mass) or Gauss
+    if (parameters.quadrature == ParticleParameters::MultiplierQuadrature::trapezoidal)
+      rule = degree == 1 ? Quadrature<dim>(QTrapezoid<dim>()) : Quadrature<dim>(QGaussLobatto<dim>(3));
+    else
+      rule = QGauss<dim>(degree + 1);
 
     dof_particle.assign(dofs.n_dofs(), 0);
     dof_component.assign(dofs.n_dofs(), 0);
@@ -174,8 +178,9 @@ namespace dlmfd
         for (unsigned int q = 0; q < rule.size(); ++q)
           {
             coupling_points.add_point(values.quadrature_point(q), values.JxW(q), cell->material_id());
+            // the Q2 shapes at the other nodes are 0 only to round-off
             for (unsigned int j = 0; j < local.size(); ++j)
-              if (const double psi = values.shape_value(j, q); psi != 0.)
+              if (const double psi = values.shape_value(j, q); std::abs(psi) > 1e-13)
                 coupling_points.add_shape(local[j], finite_element->system_to_component_index(j).first, psi);
           }
       }

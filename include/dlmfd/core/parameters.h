@@ -299,6 +299,13 @@ namespace dlmfd
       gauss
     };
 
+    enum class SolidElement
+    {
+      polygon_q1,
+      curved_q1,
+      curved_q2
+    };
+
     std::vector<ParticleDescription> particles;
     Motion                motion               = Motion::fixed;
     ThermalCondition      thermal              = ThermalCondition::none;
@@ -319,6 +326,11 @@ namespace dlmfd
     double                heat_capacity_ratio     = 1.; // c_pr = c_ps / c_pf
     double                solid_heat_source       = 0.; // Q_s of (41), dimensionless
     double                solid_element_size      = 2.; // of the solid-temperature disk mesh, in h
+    /// The element of T_s and lambda_T on the solid mesh: Q1 on straight
+    /// cells (the inscribed polygon), Q1 on cells curved to the circle
+    /// (MappingQ(2)), or Q2 on the same curved cells (isoparametric: the
+    /// space holds the linear functions again).
+    SolidElement          solid_element           = SolidElement::polygon_q1;
     MultiplierQuadrature  solid_quadrature        = MultiplierQuadrature::trapezoidal; // for lambda_T
     SolidMultiplierPreconditioner solid_preconditioner = SolidMultiplierPreconditioner::particle;
     /// rho_r c_pr - 1 and k_r - 1: the solid's excess over the fictitious fluid in (64).

@@ -1,5 +1,5 @@
-// The particles' own temperature T_s (Section 2.1.1): a Q1 field on each
-// particle's disk mesh, which moves and rotates with the particle, so that
+// The particles' own temperature T_s (Section 2.1.1): a Q1 (or, on curved
+// cells, Q2: `solid element`) field on each particle's disk mesh, which moves and rotates with the particle, so that
 // T_s lives in the particle frame and (64) has no convection term. The
 // temperature multiplier lambda_T lives on the same mesh (Lambda = H^1(P))
 // and couples T_s to the fluid temperature T_f through the mesh's coupling
@@ -15,7 +15,7 @@
 //   b_s = ((rho_r c_pr - 1) M_s/dt - (1 - theta)(k_r - 1)/Pe A_s) T_s^n + int (Q_s - Q_f) psi,
 //
 // (theta = 1/2, Crank-Nicolson, in the paper; `temperature theta`) with
-// the consistent Q1 mass M_s and stiffness A_s of the disk mesh. They
+// the consistent mass M_s and stiffness A_s of the disk mesh. They
 // do not change when the particle moves, so S_s is factorised once.
 //
 // Two schemes (Section 3.2.2):

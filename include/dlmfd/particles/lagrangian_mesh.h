@@ -14,11 +14,12 @@
 // MappingQ(2) that follows it. With straight cells (Geometry::polygon,
 // MappingQ1) the mesh covers the inscribed polygon only: a 16-gon has 2.5 %
 // less area than the disk (at h = a/8 with cells of about 2 h), so a
-// rigidity multiplier on it holds a smaller particle. The solid temperature
-// keeps the polygon: on curved cells the mapped Q1 space no longer holds
-// the linear functions, and the discrete identity k_e = k_d of (81)/(83)
-// that rests on them is lost (doc/method.md). Everything integrated over
-// the mesh uses mapping().
+// rigidity multiplier on it holds a smaller particle. On curved cells the
+// mapped Q1 space no longer holds the linear functions, and the discrete
+// identity k_e = k_d of (81)/(83) that rests on them is lost; the degree-2
+// element (FE_Q(2) on the same MappingQ(2), isoparametric) holds them again
+// (the solid temperature's `solid element`, doc/method.md). Everything
+// integrated over the mesh uses mapping().
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -46,9 +47,12 @@ namespace dlmfd
     };
 
     /// Builds the mesh of every particle for fluid cell size @p h, with
-    /// @p n_components multiplier components (1: temperature, spacedim: velocity).
+    /// @p n_components multiplier components (1: temperature, spacedim:
+    /// velocity) of FE_Q(@p degree). The coupling rule for degree p: the
+    /// trapezoidal rule is the nodal one (QTrapezoid for p = 1, the
+    /// Gauss-Lobatto points of the Q2 nodes for p = 2), Gauss is QGauss(p + 1).
     LagrangianMesh(const std::vector<Particle> &particles, const ParticleParameters &parameters, double h,
-                   unsigned int n_components, Geometry geometry = Geometry::curved);
+                   unsigned int n_components, Geometry geometry = Geometry::curved, unsigned int degree = 1);
 
     void                  move(const std::vector<Particle> &particles) override;
     const CouplingPoints &points() const override { return coupling_points; }
@@ -65,6 +69,8 @@ namespace dlmfd
     const Mapping<dim, spacedim> &mapping() const { return *cell_mapping; }
     /// The coupling rule on each Lagrangian cell (trapezoidal or Gauss).
     const Quadrature<dim> &quadrature() const { return rule; }
+    /// A Gauss rule exact for the mass matrix on straight cells (degree + 1 points).
+    unsigned int gauss_points() const { return finite_element->degree + 1; }
     unsigned int           n_particles() const { return n_particle; }
 
   private:
