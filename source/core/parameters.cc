@@ -436,10 +436,13 @@ namespace dlmfd
                       "none; fixed surface temperature: T_b enforced by a boundary multiplier, "
                       "(47)-(48); solid temperature: the particle's own temperature T_s on its disk "
                       "mesh, coupled to the fluid by a distributed multiplier, (40)-(42).");
-    prm.declare_entry("solid temperature scheme", "coupled", Patterns::Selection("coupled|simple"),
-                      "coupled: (63)-(65), the multiplier implicit, by Uzawa CG (needs "
-                      "rho_r c_pr > 1 and k_r >= 1); simple: (66)-(67), the multiplier explicit "
-                      "(stable only for small rho_r c_pr - 1: checked at the start).");
+    prm.declare_entry("solid temperature scheme", "coupled", Patterns::Selection("coupled|coupled primal|simple"),
+                      "coupled: (63)-(65), the multiplier implicit, by Uzawa CG on lambda_T (needs "
+                      "rho_r c_pr > 1 and k_r >= 1); coupled primal: the same discrete system with "
+                      "T_s = D^-1 C^T T_f and lambda_T eliminated, MINRES on the fluid temperature, for "
+                      "every rho_r c_pr and k_r (finite element only); simple: "
+                      "(66)-(67), the multiplier explicit (stable only for small rho_r c_pr - 1: checked "
+                      "at the start).");
     prm.declare_entry("conductivity ratio", "1", Patterns::Double(0.), "k_r = k_s / k_f.");
     prm.declare_entry("heat capacity ratio", "1", Patterns::Double(0.), "c_pr = c_ps / c_pf.");
     prm.declare_entry("solid heat source", "0", Patterns::Double(),
@@ -593,8 +596,12 @@ namespace dlmfd
               prm.get("temperature condition") == "fixed surface temperature" ?
                                                                                 ThermalCondition::fixed_surface_temperature :
                                                                                 ThermalCondition::solid_temperature;
-    solid_scheme = prm.get("solid temperature scheme") == "coupled" ? SolidTemperatureScheme::coupled :
-                                                                      SolidTemperatureScheme::simple;
+    {
+      const std::string scheme = prm.get("solid temperature scheme");
+      solid_scheme = scheme == "coupled"        ? SolidTemperatureScheme::coupled :
+                     scheme == "coupled primal" ? SolidTemperatureScheme::coupled_primal :
+                                                  SolidTemperatureScheme::simple;
+    }
     conductivity_ratio  = prm.get_double("conductivity ratio");
     heat_capacity_ratio = prm.get_double("heat capacity ratio");
     solid_heat_source   = prm.get_double("solid heat source");
@@ -815,10 +822,17 @@ namespace dlmfd
         char m[320];
         std::snprintf(m, sizeof(m),
                       "the coupled scheme needs rho_r c_pr - 1 > 0 and k_r - 1 >= 0 (here %g and %g): "
-                      "its Uzawa iteration does not converge otherwise; use solid temperature scheme = simple",
+                      "its Uzawa iteration does not converge otherwise; use solid temperature scheme = "
+                      "coupled primal (or simple)",
                       particles.excess_heat_capacity(), particles.excess_conductivity());
         fail({"particles"}, "solid temperature scheme", m);
       }
+    if (particles.thermal == ParticleParameters::ThermalCondition::solid_temperature &&
+        particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled_primal &&
+        discretisation == Discretisation::finite_difference)
+      fail({"particles"}, "solid temperature scheme",
+           "coupled primal is implemented for the finite element discretisation only (it applies the "
+           "fluid temperature operator, which the ADI step of the finite-difference path does not form)");
     if (particles.brownian.model == BrownianParameters::Model::particle_force &&
         particles.motion != ParticleParameters::Motion::free)
       fail({"particles", "brownian motion"}, "brownian model", "a random force needs free particles (motion = free)");

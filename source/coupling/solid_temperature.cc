@@ -9,6 +9,7 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/lapack_full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_minres.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/numerics/vector_tools.h>
 
@@ -60,6 +61,7 @@ namespace dlmfd
       v->reinit(owned, comm);
     ghosted_scratch.reinit(owned, relevant, comm);
     fluid_mass_inverse = std::make_unique<FieldCorrection>(field, comm);
+    homogeneous_exchange = std::make_unique<FieldExchange>(*field.homogeneous_constraints, owned, relevant, comm);
 
     const unsigned int n = disk.n_dofs();
     for (auto *v : {&T_s, &T_s_old, &T_s_new, &lambda, &b_s})
@@ -252,6 +254,8 @@ namespace dlmfd
     assemble_solid_rhs(time);
     if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled)
       solve_coupled(time);
+    else if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled_primal)
+      solve_coupled_primal(time);
     else
       solve_simple(time);
     Vector<double> change = lambda;
@@ -388,6 +392,120 @@ namespace dlmfd
     C->sample(*field.new_solution, s);
     r -= s;
     last_result = {iterations, r.l2_norm() / scale};
+  }
+
+  void SolidTemperature::apply_primal(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const
+  {
+    // y = S_f x + C D^-1 S_s D^-1 C^T x: C^T samples the field, so it needs
+    // x with its periodic copies set and its ghosts
+    const unsigned int n = T_s.size();
+    Vector<double>     s(n), t(n), u(n);
+    fluid.apply_homogeneous(x, y);
+    owned_scratch = x;
+    homogeneous_exchange->distribute(owned_scratch);
+    homogeneous_exchange->update_ghosts(owned_scratch, ghosted_scratch);
+    C->sample(ghosted_scratch, s);
+    apply_inverse_D(s, t);
+    solid_system.vmult(u, t);
+    apply_inverse_D(u, t);
+    C->spread(t, y); // condensed: zero on the constrained rows, as y
+  }
+
+  void SolidTemperature::solve_coupled_primal(const double time)
+  {
+    const auto        &pp = parameters.particles;
+    const unsigned int n  = disk.n_dofs();
+    Vector<double>     s(n), t(n), g(n);
+
+    // T_0 = S_f^-1 (b_f + C lambda^n): the wall values, and T_f = T_0 + delta
+    // with delta homogeneous. (S_f + K) delta = C D^-1 (b_s - D lambda^n -
+    // S_s D^-1 C^T T_0), K = C D^-1 S_s D^-1 C^T, since S_f T_0 already
+    // carries C lambda^n.
+    force = 0.;
+    C->spread(lambda, force);
+    fluid.solve_assembled(&force, time);
+    T_f = *field.new_solution;
+    C->sample(*field.new_solution, s);
+    apply_inverse_D(s, T_s_new); // T_s of T_0
+    coupling_mass.vmult(g, lambda);
+    g.sadd(-1., 1., b_s);
+    solid_system.vmult(t, T_s_new);
+    g -= t; // b_s - D lambda^n - S_s T_s(T_0)
+    apply_inverse_D(g, t);
+    TrilinosWrappers::MPI::Vector rhs(force), delta(force);
+    rhs   = 0.;
+    delta = 0.;
+    C->spread(t, rhs);
+    // MINRES (the operator is positive definite for k_r >= 1, and may not
+    // be for k_r < 1 where the solid mesh resolves modes the fluid mesh does
+    // not) measures the residual in the norm of its preconditioner, |r|_{S_f^-1}.
+    // The target: relative to the whole system's right-hand side in that
+    // norm, |S_f T_0|_{S_f^-1} = (T_0^T S_f T_0)^1/2 on the free DoFs (rhs
+    // itself vanishes at a steady state, and a target relative to it alone
+    // would chase round-off), or a reduction of the initial residual by the
+    // same factor where the field is still zero (a heat source switched on).
+    TrilinosWrappers::MPI::Vector scale_vector(force);
+    owned_scratch = T_f;
+    field.homogeneous_constraints->set_zero(owned_scratch);
+    fluid.apply_homogeneous(owned_scratch, scale_vector);
+    const double scale  = std::sqrt(std::max(owned_scratch * scale_vector, 0.));
+    const double target = pp.uzawa_tolerance * scale;
+
+    struct Operator
+    {
+      const SolidTemperature *self;
+      void vmult(TrilinosWrappers::MPI::Vector &y, const TrilinosWrappers::MPI::Vector &x) const { self->apply_primal(x, y); }
+    } primal{this};
+    struct FluidInverse
+    {
+      const SolidTemperature *self;
+      double                  time;
+      void vmult(TrilinosWrappers::MPI::Vector &z, const TrilinosWrappers::MPI::Vector &r) const
+      {
+        // S_f^-1 r with homogeneous walls; the periodic copies of z back to
+        // zero, so that z stays in the condensed space of the CG vectors
+        z = 0.;
+        self->fluid.solve_homogeneous(r, z, self->inner_tolerance(), time);
+        self->field.homogeneous_constraints->set_zero(z);
+      }
+    } preconditioner{this, time};
+    ReductionControl control(pp.uzawa_max_iterations, target, pp.uzawa_tolerance, false, false);
+    SolverMinRes<TrilinosWrappers::MPI::Vector> minres(control);
+    try
+      {
+        minres.solve(primal, delta, rhs, preconditioner);
+      }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        char m[320];
+        std::snprintf(m, sizeof(m),
+                      "MINRES of the coupled primal solid temperature did not converge in %u iterations "
+                      "(residual %.3g, target %.3g) at t = %.6g",
+                      e.last_step, e.last_residual, target, time);
+        throw RunError(m);
+      }
+
+    // T_f = T_0 + delta, T_s = D^-1 C^T T_f (65), D lambda^{n+1} = b_s - S_s T_s (64)
+    owned_scratch = delta;
+    homogeneous_exchange->distribute(owned_scratch);
+    T_f += owned_scratch;
+    homogeneous_exchange->update_ghosts(T_f, *field.new_solution);
+    C->sample(*field.new_solution, s);
+    apply_inverse_D(s, T_s_new);
+    solid_system.vmult(t, T_s_new);
+    g = b_s;
+    g -= t;
+    Vector<double> dlambda(n);
+    apply_inverse_D(g, dlambda);
+    dlambda -= lambda;
+    lambda += dlambda;
+    lambda_of_fluid_step = lambda;
+    // the wall fluxes see the whole multiplier force: C lambda^n went in
+    // with T_0, the rest is S_f delta
+    force = 0.;
+    C->spread(dlambda, force);
+    fluid.add_to_flux_balance(force);
+    last_result = {control.last_step(), control.last_value() / std::max(scale, 1e-300)};
   }
 
   void SolidTemperature::solve_simple(const double time)

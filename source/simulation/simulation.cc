@@ -347,8 +347,7 @@ namespace dlmfd
     const double dt = parameters.time.time_step;
     if (coupling && coupling->has_solid_temperature())
       {
-        TimerOutput::Scope t(timers, parameters.particles.solid_scheme ==
-                                         ParticleParameters::SolidTemperatureScheme::coupled ?
+        TimerOutput::Scope t(timers, parameters.particles.coupled_solid_scheme() ?
                                        "fluid and solid temperature, coupled (63)-(65)" :
                                        "fluid and solid temperature, simple (66)-(67)");
         temperature_solver->assemble_step(flow_solver->velocity_levels(), time);

@@ -72,8 +72,11 @@ add_test(NAME cli.particle_output
 
 # solid temperature: the coupled scheme where its Uzawa iteration cannot converge
 # ((rho_r c_pr - 1)(k_r - 1) < 0), the simple scheme where its explicit multiplier is unstable
-dlmfd_cli_error_test(coupled_scheme_negative_diffusion "solid temperature scheme|coupled scheme needs|use solid temperature scheme = simple"
+dlmfd_cli_error_test(coupled_scheme_negative_diffusion "solid temperature scheme|coupled scheme needs|use solid temperature scheme = coupled primal"
   --set "particles/conductivity ratio=0.5" ${_dir}/../../prm/catalyst_particle.prm)
+dlmfd_cli_error_test(coupled_primal_finite_difference "solid temperature scheme|coupled primal is implemented for the finite element"
+  --set "particles/solid temperature scheme=coupled primal" --set "discretisation=finite difference"
+  ${_dir}/../../prm/catalyst_particle.prm)
 dlmfd_cli_error_test(simple_scheme_unstable "simple is unstable|rho_r c_pr - 1 = 0.8|use the coupled scheme"
   --set "particles/density ratio=1.8" --set "physics/Froude number=0.7957747155" --set "particles/solid multiplier quadrature=trapezoidal"
   --set "particles/solid temperature scheme=simple" --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/simple_unstable"

@@ -284,8 +284,9 @@ namespace dlmfd
     /// How the solid temperature and its multiplier are advanced (Section 3.2.2).
     enum class SolidTemperatureScheme
     {
-      coupled, // (63)-(65): lambda_T^{n+1} implicit, Uzawa CG
-      simple   // (66)-(67): lambda_T explicit
+      coupled,        // (63)-(65): lambda_T^{n+1} implicit, Uzawa CG on lambda_T
+      coupled_primal, // (63)-(65) with T_s and lambda_T eliminated: CG on T_f
+      simple          // (66)-(67): lambda_T explicit
     };
     /// The preconditioner of the coupled scheme's Uzawa CG on lambda_T.
     enum class SolidMultiplierPreconditioner
@@ -336,6 +337,11 @@ namespace dlmfd
     /// rho_r c_pr - 1 and k_r - 1: the solid's excess over the fictitious fluid in (64).
     double excess_heat_capacity() const { return density_ratio * heat_capacity_ratio - 1.; }
     double excess_conductivity() const { return conductivity_ratio - 1.; }
+    /// Either form of the coupled scheme (63)-(65).
+    bool coupled_solid_scheme() const
+    {
+      return solid_scheme == SolidTemperatureScheme::coupled || solid_scheme == SolidTemperatureScheme::coupled_primal;
+    }
     double                uzawa_tolerance      = 1e-8;
     unsigned int          uzawa_max_iterations = 200;
     CollisionParameters        collisions;

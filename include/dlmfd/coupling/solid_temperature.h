@@ -36,6 +36,20 @@
 //   bounded independently of h, where the diagonal (jacobi: S_f ~ M_L/dt)
 //   misses the fine modes' A^-1 and leaves a condition number ~ dt/(Pe h^2).
 //   P moves with the particle unchanged: factorised once.
+// - coupled primal: the same discrete system with T_s = D^-1 C^T T_f (the
+//   constraint) and D lambda_T = b_s - S_s T_s (64) eliminated:
+//     (S_f + C D^-1 S_s D^-1 C^T) T_f = b_f + C D^-1 b_s,
+//   S_f plus the particles' excess operator seen through the coupling. It
+//   is positive definite wherever the real material's operator is (S_f +
+//   P^T S_s P with P = D^-1 C^T, the fluid inside the particle replaced by
+//   the solid: rho_r c_pr > 0, k_r > 0, up to how P maps the fluid's modes),
+//   so it runs where (rho_r c_pr - 1)(k_r - 1) < 0 makes the Uzawa operator
+//   indefinite and S_s itself may be singular. For k_r < 1 the negative
+//   (k_r - 1) P^T A_s P can outweigh the fluid's stiffness on modes the solid
+//   mesh resolves and the fluid mesh does not (measured: curved Q2 + Gauss
+//   at h = a/16, k_r = 0.1), so the solver is MINRES on the fluid
+//   temperature (symmetric, definite or not), preconditioned by S_f^-1 (the
+//   fluid's own solve); no S_s^-1 anywhere.
 // - simple, (66)-(67): the fluid step with lambda_T^n, then T_s^{n+1} = T_f^{n+1}
 //   at the coupling points (D T_s = C^T T_f), then lambda_T^{n+1} from (64).
 //   Stable for small |rho_r c_pr - 1| only: the amplification factor of the
@@ -139,6 +153,10 @@ namespace dlmfd
     /// x = D^-1 y (D diagonal for the trapezoidal rule, factorised otherwise).
     void apply_inverse_D(const Vector<double> &y, Vector<double> &x) const;
     void solve_coupled(double time);
+    /// The coupled scheme in its primal form (CG on T_f, see above).
+    void solve_coupled_primal(double time);
+    /// y = (S_f + C D^-1 S_s D^-1 C^T) x for x zero on the constrained fluid DoFs.
+    void apply_primal(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const;
     /// S p = (C^T S_f^-1 C + D S_s^-1 D) p: the Schur complement of (63)-(65).
     void apply_schur(const Vector<double> &p, Vector<double> &Sp, double time) const;
     double inner_tolerance() const;
@@ -186,5 +204,6 @@ namespace dlmfd
 
     mutable TrilinosWrappers::MPI::Vector force, owned_scratch, ghosted_scratch, T_f, chi;
     std::unique_ptr<FieldCorrection>      fluid_mass_inverse; // M_L^-1 C w for apply_fluid_mass_schur()
+    std::unique_ptr<FieldExchange>        homogeneous_exchange; // periodic copies and ghosts of a correction
   };
 } // namespace dlmfd

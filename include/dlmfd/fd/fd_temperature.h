@@ -42,6 +42,11 @@ namespace dlmfd::fd
                     const TrilinosWrappers::MPI::Vector *multiplier_force = nullptr) override;
     void assemble_step(const FieldLevels<2> &velocity, double time) override;
     void solve_assembled(const TrilinosWrappers::MPI::Vector *force, double time) override;
+    /// Not formed by the ADI step: the input check refuses the scheme that needs it.
+    void apply_homogeneous(const TrilinosWrappers::MPI::Vector &, TrilinosWrappers::MPI::Vector &) const override
+    {
+      AssertThrow(false, ExcMessage("the finite-difference temperature does not form its step operator"));
+    }
     unsigned int solve_homogeneous(const TrilinosWrappers::MPI::Vector &f, TrilinosWrappers::MPI::Vector &x,
                                    double relative_tolerance, double time) const override;
     void make_mass_consistent(TrilinosWrappers::MPI::Vector &) override {} // the FD mass is lumped

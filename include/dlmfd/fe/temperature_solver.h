@@ -65,6 +65,11 @@ namespace dlmfd
     /// its initial value is the first guess. Returns the CG iterations.
     unsigned int solve_homogeneous(const TrilinosWrappers::MPI::Vector &f, TrilinosWrappers::MPI::Vector &x,
                                    double relative_tolerance, double time) const override;
+    void apply_homogeneous(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const override
+    {
+      // the constrained rows of system_matrix are diagonal: zero where x is
+      system_matrix.vmult(y, x);
+    }
     /// f := M M_L^-1 f: an explicit multiplier force in the form that keeps
     /// the fluid's response dt M_L^-1 f as in the multiplier step (61).
     void make_mass_consistent(TrilinosWrappers::MPI::Vector &f) override;
