@@ -3,7 +3,7 @@
 // fluid temperature. prm/catalyst_particle.prm at h = 1/8 to t = 0.4.
 // - (1.1, 5, 1), where the Uzawa form runs: both forms solve the same
 //   discrete system (63)-(65), so U_y and the mean T_s agree to 1e-6
-//   relative (measured 1e-9 with both tolerances at 1e-8).
+//   relative (measured: U_y 3e-10, T_s 2e-8, both tolerances at 1e-8).
 // - (rho_r, k_r, c_pr) = (2, 0.2, 1) and (0.5, 5, 1), where (rho_r c_pr -
 //   1)(k_r - 1) < 0 and the Uzawa form is refused: the primal form at dt =
 //   0.01 against the simple scheme at dt = 0.0025 (the simple scheme lags
