@@ -103,13 +103,13 @@ namespace dlmfd
     virtual void assemble_step(const FieldLevels<dim> &velocity, double time) = 0;
     /// ... and the solve with @p force (condensed, may be null) added.
     virtual void solve_assembled(const TrilinosWrappers::MPI::Vector *force, double time) = 0;
-    /// The response x of the step to a multiplier force f with homogeneous
-    /// wall values, (63); x owned, its initial value the first guess.
-    /// Returns the iterations (0 for a direct solve).
     /// y = (M/dt + theta A/Pe) x on a vector x that is zero on the
     /// constrained DoFs (y then is, too): the operator that solve_homogeneous()
     /// inverts, for solvers that add to it (the coupled primal scheme).
     virtual void apply_homogeneous(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const = 0;
+    /// The response x of the step to a multiplier force f with homogeneous
+    /// wall values, (63); x owned, its initial value the first guess.
+    /// Returns the iterations (0 for a direct solve).
     virtual unsigned int solve_homogeneous(const TrilinosWrappers::MPI::Vector &f, TrilinosWrappers::MPI::Vector &x,
                                            double relative_tolerance, double time) const = 0;
     /// f := M M_L^-1 f (the identity where the mass is lumped).

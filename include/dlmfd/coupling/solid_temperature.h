@@ -46,8 +46,8 @@
 //   so it runs where (rho_r c_pr - 1)(k_r - 1) < 0 makes the Uzawa operator
 //   indefinite and S_s itself may be singular. For k_r < 1 the negative
 //   (k_r - 1) P^T A_s P can outweigh the fluid's stiffness on modes the solid
-//   mesh resolves and the fluid mesh does not (measured: curved Q2 + Gauss
-//   at h = a/16, k_r = 0.1), so the solver is MINRES on the fluid
+//   mesh resolves and the fluid mesh does not (a solid mesh finer than the
+//   fluid's, doc/method.md), so the solver is MINRES on the fluid
 //   temperature (symmetric, definite or not), preconditioned by S_f^-1 (the
 //   fluid's own solve); no S_s^-1 anywhere.
 // - simple, (66)-(67): the fluid step with lambda_T^n, then T_s^{n+1} = T_f^{n+1}
