@@ -463,7 +463,7 @@ namespace dlmfd
       void vmult(TrilinosWrappers::MPI::Vector &z, const TrilinosWrappers::MPI::Vector &r) const
       {
         // S_f^-1 r with homogeneous walls; the periodic copies of z back to
-        // zero, so that z stays in the condensed space of the CG vectors
+        // zero, so that z stays in the condensed space of the MINRES vectors
         z = 0.;
         self->fluid.solve_homogeneous(r, z, self->inner_tolerance(), time);
         self->field.homogeneous_constraints->set_zero(z);
