@@ -2,14 +2,18 @@
 """Effective conductivity without flow (paper Fig. 13) from the tables of
 bench/effective_conductivity: (a) the dilute-limit coefficient c against k_r
 with 2(k_r - 1)/(k_r + 1); (b) k_e/k_f of the square array at k_r = 5 against
-the area fraction, with Perrins et al.'s closed form."""
+the area fraction, with Perrins et al.'s closed form; below them the errors:
+(c) of the dilute cell's k_e - 1 against the cell's exact value (a square
+array of period 16d through the plates' images), (d) of the square array's
+k_e against Perrins et al."""
 import csv, os
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 here = os.path.dirname(os.path.abspath(__file__))
-fig, (ax_c, ax_k) = plt.subplots(1, 2, figsize=(11, 4.5))
+fig, ((ax_c, ax_k), (ax_ec, ax_ek)) = plt.subplots(2, 2, figsize=(11, 8.5))
+markers = (("coarse", "o"), ("fine", "s"), ("coarse-fd", "x"), ("fine-fd", "+"))
 dilute = os.path.join(here, "data", "conductivity_dilute.csv")
 if os.path.exists(dilute):
     rows = list(csv.DictReader(open(dilute)))
@@ -24,6 +28,15 @@ if os.path.exists(dilute):
     ax_c.set_xlabel("k_r")
     ax_c.set_ylabel("c")
     ax_c.set_title("one particle in a 16d x 16d cell (phi = 0.00307)")
+    for mesh, marker in markers:
+        sel = [r for r in rows if r["mesh"] == mesh and r.get("error_k_e_minus_1_cell_percent")]
+        if sel:
+            ax_ec.plot([float(r["k_r"]) for r in sel], [float(r["error_k_e_minus_1_cell_percent"]) for r in sel],
+                       marker + "-", mfc="none", label="%s (h = %s)" % (mesh, sel[0]["h"]))
+    ax_ec.set_xscale("log")
+    ax_ec.set_xlabel("k_r")
+    ax_ec.set_ylabel("error of k_e - 1 against the cell's exact value [%]")
+    ax_ec.set_title("dilute cell: the heat the particle carries")
 square = os.path.join(here, "data", "conductivity_square.csv")
 if os.path.exists(square):
     rows = list(csv.DictReader(open(square)))
@@ -37,6 +50,11 @@ if os.path.exists(square):
         if sel:
             ax_k.plot([float(r["phi"]) for r in sel], [float(r["k_e"]) for r in sel], marker, mfc="none",
                       label="%s (h = %s)" % (mesh, sel[0]["h"]))
+            ax_ek.plot([float(r["phi"]) for r in sel], [float(r["error_percent"]) for r in sel], marker + "-",
+                       mfc="none", label="%s (h = %s)" % (mesh, sel[0]["h"]))
+    ax_ek.set_xlabel("area fraction phi")
+    ax_ek.set_ylabel("error of k_e against Perrins et al. [%]")
+    ax_ek.set_title("square array, k_r = 5")
 random = os.path.join(here, "data", "conductivity_random.csv")
 if os.path.exists(random):
     rows = list(csv.DictReader(open(random)))
@@ -52,9 +70,13 @@ if os.path.exists(square) or os.path.exists(random):
     ax_k.set_xlabel("area fraction phi")
     ax_k.set_ylabel("k_e / k_f")
     ax_k.set_title("square and random arrays, k_r = 5")
-for ax in (ax_c, ax_k):
+for ax in (ax_ec, ax_ek):
+    ax.axhspan(-1, 1, color="0.92")
+    ax.axhline(0, color="k", lw=0.8)
+for ax in (ax_c, ax_k, ax_ec, ax_ek):
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8)
 fig.tight_layout()
 out = os.path.join(here, "figures", "effective_conductivity.png")
 fig.savefig(out, dpi=110)

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Error of the Stokes terminal settling velocity against the wall-corrected
 reference drag, per rigidity-multiplier discretisation, against h/a, from
-doc/data/settling_stokes_convergence.csv (bench/settling_stokes_convergence)."""
+doc/data/settling_stokes_convergence.csv (bench/settling_stokes_convergence);
+and, where doc/data/settling_stokes_confinement.csv is there
+(bench/settling_stokes_confinement), the same error against h/a for each
+confinement k = a/(half width)."""
 import csv, os
 import matplotlib
 matplotlib.use("Agg")
@@ -24,3 +27,27 @@ fig.tight_layout()
 out = os.path.join(here, "figures", "settling_stokes_convergence.png")
 fig.savefig(out, dpi=110)
 print("wrote", out)
+
+confinement = os.path.join(here, "data", "settling_stokes_confinement.csv")
+if os.path.exists(confinement):
+    rows = list(csv.DictReader(open(confinement)))
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for k in dict.fromkeys(r["k"] for r in rows):
+        sel = [r for r in rows if r["k"] == k]
+        ax.plot([float(r["h_over_a"]) for r in sel], [abs(float(r["error_percent"])) for r in sel], "o-",
+                label="k = %g (%s)" % (float(k), sel[0]["reference"]))
+    h = [1 / 32, 1 / 4]
+    ax.plot(h, [0.3 * (x * 8) ** 2 for x in h], "k:", lw=1, label="slope 2")
+    ax.axhline(1, color="0.6", lw=0.8, ls="--", label="1 %")
+    ax.axvline(1 / 8, color="0.8", lw=0.8)
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
+    ax.set_xlabel("h / a")
+    ax.set_ylabel("|error of U_T| [%]")
+    ax.set_title("Stokes settling against the confinement (%s multiplier quadrature)" % rows[0]["multiplier_quadrature"],
+                 fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out = os.path.join(here, "figures", "settling_stokes_confinement.png")
+    fig.savefig(out, dpi=110)
+    print("wrote", out)
