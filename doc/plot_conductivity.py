@@ -3,7 +3,8 @@
 bench/effective_conductivity: (a) the dilute-limit coefficient c against k_r
 with 2(k_r - 1)/(k_r + 1); (b) k_e/k_f of the square array at k_r = 5 against
 the area fraction, with Perrins et al.'s closed form; below them the errors:
-(c) of the dilute cell's k_e - 1 against the cell's exact value (a square
+(c) of the dilute cell's k_e - 1 (k_r < 1: the coupled scheme's primal
+form, and apart from it the simple scheme) against the cell's exact value (a square
 array of period 16d through the plates' images), (d) of the square array's
 k_e against Perrins et al."""
 import csv, os
@@ -19,20 +20,32 @@ if os.path.exists(dilute):
     rows = list(csv.DictReader(open(dilute)))
     k = [0.1 + 0.05 * i for i in range(800)]
     ax_c.plot(k, [2 * (x - 1) / (x + 1) for x in k], "k-", lw=1, label="dilute limit 2(k_r - 1)/(k_r + 1)")
-    for mesh, marker in (("coarse", "o"), ("fine", "s"), ("coarse-fd", "x"), ("fine-fd", "+")):
-        sel = [r for r in rows if r["mesh"] == mesh]
+    def series(mesh):
+        """The rows of a mesh: the FE coupled scheme (primal form for k_r < 1) and FD as they are, and
+        apart from them the FE rows of the simple scheme (k_r < 1)."""
+        simple = [r for r in rows if r["mesh"] == mesh and r.get("scheme") == "simple" and not mesh.endswith("-fd")]
+        return [r for r in rows if r["mesh"] == mesh and r not in simple], simple
+    for mesh, marker in markers:
+        sel, simple = series(mesh)
         if sel:
             ax_c.plot([float(r["k_r"]) for r in sel], [float(r["c"]) for r in sel], marker, mfc="none",
                       label="%s (h = %s)" % (mesh, sel[0]["h"]))
+        if simple:
+            ax_c.plot([float(r["k_r"]) for r in simple], [float(r["c"]) for r in simple], marker, ms=4,
+                      label="%s, simple scheme" % mesh)
     ax_c.set_xscale("log")
     ax_c.set_xlabel("k_r")
     ax_c.set_ylabel("c")
     ax_c.set_title("one particle in a 16d x 16d cell (phi = 0.00307)")
     for mesh, marker in markers:
-        sel = [r for r in rows if r["mesh"] == mesh and r.get("error_k_e_minus_1_cell_percent")]
+        sel, simple = series(mesh)
+        sel = [r for r in sel if r.get("error_k_e_minus_1_cell_percent")]
         if sel:
             ax_ec.plot([float(r["k_r"]) for r in sel], [float(r["error_k_e_minus_1_cell_percent"]) for r in sel],
                        marker + "-", mfc="none", label="%s (h = %s)" % (mesh, sel[0]["h"]))
+        if simple:
+            ax_ec.plot([float(r["k_r"]) for r in simple], [float(r["error_k_e_minus_1_cell_percent"]) for r in simple],
+                       marker + ":", ms=4, label="%s, simple scheme" % mesh)
     ax_ec.set_xscale("log")
     ax_ec.set_xlabel("k_r")
     ax_ec.set_ylabel("error of k_e - 1 against the cell's exact value [%]")

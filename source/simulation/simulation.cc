@@ -408,19 +408,26 @@ namespace dlmfd
   template <int dim>
   void Simulation<dim>::warn_on_courant_number(const double time)
   {
-    // the convection of (49) and (60) is explicit (Adams-Bashforth): past
-    // a Courant number of 1 a convection-dominated field grows without
-    // bound while staying finite for many steps (said once per run)
+    // the convection of (49) and (60) is explicit (Adams-Bashforth, whose
+    // stability region barely touches the imaginary axis): a
+    // convection-dominated field grows without bound while staying finite
+    // for many steps. Measured: the sheared suspension at Pe = 20, h = 1/16
+    // (cell Peclet number 10) is unstable at a Courant number of 0.51 and
+    // stable at 0.26 (doc/verification.md, section 13); the limit rises as
+    // the diffusion damps more. Said once per run.
+    constexpr double courant_warning = 0.5;
     if (courant_warned)
       return;
     const double courant =
       flow_solver->new_velocity().linfty_norm() * parameters.time.time_step / fluid_mesh.cell_size();
-    if (courant > 1.)
+    if (courant > courant_warning)
       {
         courant_warned = true;
         if (Utilities::MPI::this_mpi_process(comm) == 0) // stdout, as the other warnings: stderr is for errors
-          std::cout << "dlmfd: warning: Courant number max|u| dt / h = " << courant << " > 1 at t = " << time
-                    << ": the explicit convection is likely unstable (reduce the time step)" << std::endl;
+          std::cout << "dlmfd: warning: Courant number max|u| dt / h = " << courant << " > " << courant_warning
+                    << " at t = " << time
+                    << ": the explicit convection may be unstable where convection dominates (reduce the time step)"
+                    << std::endl;
       }
   }
 

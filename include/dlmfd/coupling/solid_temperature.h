@@ -101,7 +101,9 @@ namespace dlmfd
     const UzawaResult &last() const { return last_result; }
     /// |lambda_T^{n+1} - lambda_T^n| / |lambda_T^{n+1}| of the last step (the
     /// change itself if lambda_T is zero): part of the steady-state residual,
-    /// since the simple scheme's first step changes lambda_T but not T_f.
+    /// since the simple scheme's first step changes lambda_T but not T_f. The
+    /// primal form, whose T_s and lambda_T follow from T_f, gives the change
+    /// of T_s instead (its lambda_T carries the MINRES error amplified).
     double multiplier_change() const { return lambda_change; }
 
     /// int_P f(x, particle) T_s over each particle, at the level
