@@ -838,9 +838,6 @@ namespace dlmfd
       fail({"particles", "brownian motion"}, "brownian model", "a random force needs free particles (motion = free)");
     if (particles.brownian.model == BrownianParameters::Model::fluctuating_hydrodynamics)
       {
-        if (discretisation == Discretisation::finite_difference)
-          fail({"particles", "brownian motion"}, "brownian model",
-               "fluctuating hydrodynamics is implemented for the finite element discretisation only");
         if (particles.brownian.thermal_energy == 0. && particles.particles.empty())
           fail({"particles", "brownian motion"}, "thermal energy",
                "fluctuating hydrodynamics without particles needs k_B T (thermal energy > 0)");

@@ -37,6 +37,10 @@ namespace dlmfd::fd
     velocity_layout.y = {velocity_grid->ny() + 1, false, LineLayout::End::fixed, LineLayout::End::fixed};
     viscous = std::make_unique<AdiDiffusion>(*velocity_grid, velocity_layout, 1. / parameters.physics.reynolds,
                                              parameters.time.time_step);
+    if (parameters.particles.brownian.model == BrownianParameters::Model::fluctuating_hydrodynamics)
+      random_flux = std::make_unique<RandomFlux>(*velocity_grid, velocity_layout, 1. / parameters.physics.reynolds,
+                                                 parameters.particles.thermal_energy(),
+                                                 parameters.particles.brownian.seed);
     momentum_source = make_function<2>(parameters.sources.momentum_source, 2, "sources/momentum source");
     assemble_poisson();
 
@@ -249,6 +253,9 @@ namespace dlmfd::fd
             forcing_y[k] += lambda_y[k];
           }
       }
+
+    if (random_flux) // the step ending at time = step dt, as the FE path's random stress
+      random_flux->add(static_cast<std::uint64_t>(std::llround(time / dt)), dt, forcing_x, forcing_y);
 
     // (59): u# by the two ADI sweeps, per component
     viscous->step(ux, forcing_x, sharp_x);

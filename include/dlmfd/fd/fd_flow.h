@@ -2,7 +2,8 @@
 // projection on the half-staggered grid, Section 3.1.1, on plain arrays:
 //
 //   (54)/(59) u# by ADI from u^n with the forcing
-//             F = lambda_P^n - grad p^n + 1/2 (3 G^n - G^{n-1}) + f,
+//             F = lambda_P^n - grad p^n + 1/2 (3 G^n - G^{n-1}) + f
+//                 (+ the random flux of fluctuating hydrodynamics, random_flux.h),
 //             lambda_P^n = M_L^-1 int_P lambda^n . v (58: the 1/h^2 spreading),
 //             G = -u.grad u - (Gr/Re^2) T g/|g|, central differences;
 //   (55)      div grad phi = div u# / dt, Neumann (the gradient lives on the
@@ -19,6 +20,7 @@
 #include <dlmfd/core/discretisation.h>
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/fd/adi_diffusion.h>
+#include <dlmfd/fd/random_flux.h>
 #include <dlmfd/fd/structured_grid.h>
 #include <dlmfd/mesh/cell_shift.h>
 #include <dlmfd/mesh/fast_diagonalisation.h>
@@ -103,6 +105,7 @@ namespace dlmfd::fd
     const DoFHandler<2>            *temperature_dofs = nullptr;
     FieldLayout                     velocity_layout;
     std::unique_ptr<AdiDiffusion>   viscous;
+    std::unique_ptr<RandomFlux>     random_flux; // fluctuating hydrodynamics (issue 19)
 
     SparsityPattern                  poisson_pattern;
     SparseMatrix<double>             poisson_unpinned; // the assembled L, for the checks
