@@ -3,8 +3,8 @@
 gradient against time (paper Fig. 16), from the history tables
 bench/sheared_suspension_quarter writes
 (doc/data/sheared_suspension_quarter_pe<Pe>_kr<k_r>.csv), one colour per
-(Pe, k_r): the sampled values thin, their running mean over 5 time units
-thick. The k_d of the same random composite without flow
+(Pe, k_r), labelled with the table's time step and last time: the
+sampled values thin, their running mean over 5 time units thick. The k_d of the same random composite without flow
 (doc/data/sheared_suspension_no_flow.csv, bench/sheared_suspension_no_flow)
 is the dotted line; at k_r = 1 it is 1 (c = 0).
 
@@ -20,7 +20,7 @@ parser.add_argument("tables", nargs="+")
 parser.add_argument("--no-flow", default=os.path.join(here, "data", "sheared_suspension_no_flow.csv"))
 parser.add_argument("--cell", default="32d x 16d", help="the no-flow row of this cell")
 parser.add_argument("--out", default=os.path.join(here, "figures", "sheared_suspension_quarter.png"))
-parser.add_argument("--title", default="200 particles in 32d x 16d, phi = 0.307, Re = 0.2, dt = 0.002, h = a/8")
+parser.add_argument("--title", default="200 particles in 32d x 16d, phi = 0.307, Re = 0.2, h = a/8")
 args = parser.parse_args()
 
 no_flow = None
@@ -35,7 +35,8 @@ for i, table in enumerate(args.tables):
     pe, kr = float(case.group(1)), float(case.group(2))
     rows = list(csv.DictReader(open(table)))
     t = [float(r["time"]) for r in rows]
-    colour, label = f"C{i}", f"Pe = {pe:g}, k_r = {kr:g}"
+    dt = float(rows[-1]["time"]) / float(rows[-1]["step"])  # the table's own time step
+    colour, label = f"C{i}", f"Pe = {pe:g}, k_r = {kr:g} (dt = {dt:.2g}, to t = {t[-1]:g})"
     ax_kd.plot(t, [float(r["k_d"]) for r in rows], "-", color=colour, lw=0.4, alpha=0.5)
     ax_kd.plot(t, [float(r["k_d_window_mean"]) for r in rows], "-", color=colour, lw=1.6, label=label)
     ax_wall.plot(t, [float(r["Nu_top"]) for r in rows], "-", color=colour, lw=0.4, alpha=0.5)

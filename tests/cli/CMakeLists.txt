@@ -185,6 +185,11 @@ add_test(NAME cli.vtu_interval
 add_test(NAME cli.courant_warning
   COMMAND bash -c "$<TARGET_FILE:dlmfd> --set 'particles/particles=' --set 'time/time step=0.01' --set 'time/end time=0.03' --set 'output/write vtu=false' --set 'output/verbose=false' --set 'output/output directory=courant' ${_dir}/../../prm/sheared_particle.prm > courant.out && test $(grep -c 'Courant number max|u| dt / h = 1.28 > 0.5' courant.out) = 1 && $<TARGET_FILE:dlmfd> --set 'particles/particles=' --set 'time/end time=0.0075' --set 'output/write vtu=false' --set 'output/verbose=false' --set 'output/output directory=courant' ${_dir}/../../prm/sheared_particle.prm > courant.out && ! grep -q Courant courant.out"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# fluctuating hydrodynamics on the FD path, the whole step in the plate cell: its mean kinetic energy
+# against the FE path's in trapezoidal + lumped mode (the same operators), within 2 % (measured 0.6 %)
+add_test(NAME cli.fluctuating_finite_difference
+  COMMAND bash -c "rm -rf fluctuating_fd fluctuating_fe && $<TARGET_FILE:dlmfd> --set 'discretisation=finite difference' --set 'geometry/periodic in y=false' --set 'time/end time=3' --set 'output/verbose=false' --set 'output/output directory=fluctuating_fd' ${_dir}/../../prm/fluctuating_fluid.prm && $<TARGET_FILE:dlmfd> --set 'finite element/quadrature=trapezoidal' --set 'finite element/mass matrix=lumped' --set 'geometry/periodic in y=false' --set 'time/end time=3' --set 'output/verbose=false' --set 'output/output directory=fluctuating_fe' ${_dir}/../../prm/fluctuating_fluid.prm && /usr/bin/python3 ${_dir}/fluctuating_fd_check.py fluctuating_fd/statistics.csv fluctuating_fe/statistics.csv 0.5 0.02"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the running means of k_d, k_e and the plate gradient that the sheared-suspension plots read
 add_test(NAME cli.running_means COMMAND /usr/bin/python3 ${_dir}/running_means_check.py ${_dir}/../../doc/running_means.py
   ${CMAKE_CURRENT_BINARY_DIR}/running_means)
