@@ -23,7 +23,10 @@
 // mode at nu dt / h^2 = 10. The zeta terms add the covariance of the first
 // pair times p q (their covariance is a^2 (L_x L_y)(-(L_x + L_y)) on every
 // mode, by the commutation), which restores k_B T on every mode, for any dt.
-// The projection (55)-(56) commutes with both on a periodic grid.
+// The projection (55)-(56) would commute with the viscous step only on a grid
+// periodic in both directions, which the FD path does not have: with its
+// walls the whole step is close to, not exactly in, balance (measured in
+// doc/verification.md, section 14).
 //
 // Only lines that are periodic or fixed at both ends (no-slip walls), as
 // the FD velocity has. The Gaussians are counter-based, keyed on (seed,
