@@ -267,9 +267,9 @@ namespace dlmfd
         // The primal form's unknown is T_f: T_s and lambda_T follow from it
         // (T_s = D^-1 C^T T_f, D lambda_T = b_s - S_s T_s), and lambda_T,
         // a difference of near-equal terms, carries MINRES's stopping error
-        // amplified: 1e-7 relative per step at a reached steady state
-        // (dilute cell, k_r = 0.2, h = a/8), where T_f and T_s change by
-        // 1e-11. The steady-state measure takes the change of T_s.
+        // amplified, far above the change of T_f and T_s at a steady state
+        // (doc/method.md, "Coupled scheme in primal form"). The
+        // steady-state measure takes the change of T_s.
         Vector<double> solid_change = T_s_new;
         solid_change -= T_s;
         const double solid_size = T_s_new.l2_norm();

@@ -411,10 +411,9 @@ namespace dlmfd
     // the convection of (49) and (60) is explicit (Adams-Bashforth, whose
     // stability region barely touches the imaginary axis): a
     // convection-dominated field grows without bound while staying finite
-    // for many steps. Measured: the sheared suspension at Pe = 20, h = 1/16
-    // (cell Peclet number 10) is unstable at a Courant number of 0.51 and
-    // stable at 0.26 (doc/verification.md, section 13); the limit rises as
-    // the diffusion damps more. Said once per run.
+    // for many steps, already at Courant numbers below 1 (doc/method.md,
+    // "Explicit convection and the time step"); the limit rises as the
+    // diffusion damps more. Said once per run.
     constexpr double courant_warning = 0.5;
     if (courant_warned)
       return;
