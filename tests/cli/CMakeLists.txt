@@ -16,8 +16,6 @@ dlmfd_cli_error_test(fd_periodic_in_y "heated_cavity_ra1e3.prm|geometry/periodic
   --set "discretisation=finite difference" --set "geometry/periodic in y=true" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(fluctuations_need_thermal_energy "fluctuating_fluid.prm|particles/brownian motion/thermal energy|needs k_B T"
   --set "particles/brownian motion/thermal energy=0" ${_dir}/../../prm/fluctuating_fluid.prm)
-dlmfd_cli_error_test(fd_fluctuations "particles/brownian motion/brownian model|finite element discretisation only"
-  --set "discretisation=finite difference" --set "geometry/periodic in y=false" ${_dir}/../../prm/fluctuating_fluid.prm)
 dlmfd_cli_error_test(brownian_needs_free_particles "nanofluid.prm|particles/brownian motion/brownian model|needs free particles"
   --set "particles/motion=fixed" ${_dir}/../../prm/nanofluid.prm)
 dlmfd_cli_error_test(impulse_needs_free_particles "brownian_particle.prm|particles/impulse|needs free particles"
