@@ -15,6 +15,7 @@
 #include <dlmfd/fd/fd_flow.h>
 #include <dlmfd/fd/random_flux.h>
 
+#include "../batch_means.h"
 #include "../tests.h"
 
 #include <cmath>
@@ -80,17 +81,7 @@ int main(int argc, char **argv)
               energy.push_back(e / (0.5 * kT * 2 * nx * ny));
             }
         }
-      const unsigned int batches = 20, per = energy.size() / batches;
-      double             mean = 0, sq = 0;
-      for (unsigned int b = 0; b < batches; ++b)
-        {
-          double m = 0;
-          for (unsigned int i = b * per; i < (b + 1) * per; ++i)
-            m += energy[i] / per;
-          mean += m / batches;
-          sq += m * m / batches;
-        }
-      const double error = std::sqrt(std::max(sq - mean * mean, 0.) / (batches - 1));
+      const auto [mean, error] = dlmfd_tests::batch_mean(energy, 20);
       out << "nu dt / h^2 = " << d << ": E / ((k_B T / 2) per node and component) = " << dlmfd_tests::digits(mean, 4)
           << " over " << energy.size() << " steps (standard error " << dlmfd_tests::digits(error, 1)
           << "); without the ADI terms " << dlmfd_tests::digits(uncorrected, 3)

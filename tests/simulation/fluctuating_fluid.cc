@@ -13,6 +13,7 @@
 // bench/fluctuating_fluid.
 #include <dlmfd/simulation/simulation.h>
 
+#include "../batch_means.h"
 #include "../tests.h"
 
 #include <cmath>
@@ -58,17 +59,7 @@ int main(int argc, char **argv)
         if (r.at("time") > start)
           energy.push_back(r.at("kinetic_energy") / (0.5 * kT * modes));
       MPI_Barrier(comm);
-      const unsigned int batches = 20, per = energy.size() / batches;
-      double             mean = 0, sq = 0;
-      for (unsigned int b = 0; b < batches; ++b)
-        {
-          double m = 0;
-          for (unsigned int i = b * per; i < (b + 1) * per; ++i)
-            m += energy[i] / per;
-          mean += m / batches;
-          sq += m * m / batches;
-        }
-      const double error = std::sqrt(std::max(sq - mean * mean, 0.) / (batches - 1));
+      const auto [mean, error] = dlmfd_tests::batch_mean(energy, 20);
       out << "nu dt / h^2 = " << d << ": E_k / ((k_B T / 2) N^2) = " << dlmfd_tests::digits(mean, 4)
           << " over " << energy.size() << " steps (standard error " << dlmfd_tests::digits(error, 1)
           << "); within 1 %: " << dlmfd_tests::yes_no(std::abs(mean - 1.) < 0.01)
