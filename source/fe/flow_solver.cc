@@ -49,20 +49,20 @@ namespace dlmfd
     find_pressure_null_space();
 
     const MPI_Comm comm = mesh.communicator();
+    // the vectors of one layout share one Epetra map (reinit from the
+    // first), so that their assignments and imports compare the layouts in
+    // O(1) (FieldExchange)
     u_current.reinit(owned_u, relevant_u, comm);
-    u_previous.reinit(owned_u, relevant_u, comm);
-    u_new.reinit(owned_u, relevant_u, comm);
+    u_previous.reinit(u_current);
+    u_new.reinit(u_current);
     viscous_rhs.reinit(owned_u, comm);
-    u_sharp.reinit(owned_u, comm);
-    correction.reinit(owned_u, comm);
-    pressure_acceleration.reinit(owned_u, comm);
-    u_owned.reinit(owned_u, comm);
+    for (auto *v : {&u_sharp, &correction, &pressure_acceleration, &u_owned})
+      v->reinit(viscous_rhs);
     velocity_cells = std::make_unique<CellDofTable<dim>>(dof_u, u_current, &viscous_rhs, &constraints_u);
-    velocity_exchange = std::make_unique<FieldExchange>(constraints_u, owned_u, relevant_u, comm);
+    velocity_exchange = std::make_unique<FieldExchange>(constraints_u, viscous_rhs, u_current);
     rhs_p.reinit(owned_p, comm);
-    p_current.reinit(owned_p, comm);
-    p_new.reinit(owned_p, comm);
-    phi.reinit(owned_p, comm);
+    for (auto *v : {&p_current, &p_new, &phi})
+      v->reinit(rhs_p);
   }
 
   template <int dim>
@@ -297,24 +297,28 @@ namespace dlmfd
                                                                          first->index(), temperature.dof_handler));
       }
 
-    std::vector<Tensor<1, dim>> u_n(n_q), u_nm1(n_q);
-    std::vector<Tensor<2, dim>> grad_u_n(n_q), grad_u_nm1(n_q);
-    std::vector<double>         T_n(n_q), T_nm1(n_q);
+    using Shapes                   = Q1CellShapes<dim, dim>;
+    using ShapesT                  = Q1CellShapes<dim, 1>;
+    constexpr unsigned int n_dofs  = Shapes::n_dofs;
+    constexpr unsigned int n_dofsT = ShapesT::n_dofs;
+    AssertThrow(n == n_dofs && n_q == Shapes::n_q && temperature_cells->dofs_per_cell() == n_dofsT,
+                ExcMessage("the fluid right-hand side expects Q1 velocity and temperature with 2 points per direction"));
     std::vector<Vector<double>> f(n_q, Vector<double>(dim));
     if (momentum_source_value)
       for (auto &f_q : f)
         f_q = *momentum_source_value;
-    Vector<double>              local_u(n), local_u_old(n), local_T(fe_values_T.dofs_per_cell),
-      local_T_old(fe_values_T.dofs_per_cell), cell_rhs(n);
-    std::vector<types::global_dof_index> dofs_u(n);
-    const std::vector<unsigned int>      component = shape_components(fe_u);
-    // the rows of M/dt - A/(2Re), each entry formed once here rather than per
-    // cell (the same doubles), without the zero cross-component entries
-    const auto explicit_rows = nonzero_rows(local_mass, local_stiffness, dt, -0.5 * nu);
+    constexpr unsigned int q_points = Shapes::n_q;
+    double u_n[q_points][dim], u_nm1[q_points][dim], grad_u_n[q_points][dim][dim], grad_u_nm1[q_points][dim][dim],
+      T_n[q_points][1], T_nm1[q_points][1];
+    double local_u[n_dofs], local_u_old[n_dofs], local_T[n_dofsT], local_T_old[n_dofsT], cell_rhs[n_dofs];
+    Vector<double>                       boundary_rhs(n_dofs);
+    std::vector<types::global_dof_index> dofs_u(n_dofs);
     // (fe_values is set on a rank's first cell: a rank without cells has no table)
-    const bool            has_cells = velocity_cells->n_cells() > 0;
-    const ShapeTable<dim> shapes   = has_cells ? ShapeTable<dim>(fe_values) : ShapeTable<dim>();
-    const ShapeTable<dim> shapes_T = has_cells ? ShapeTable<dim>(fe_values_T) : ShapeTable<dim>();
+    const bool    has_cells = velocity_cells->n_cells() > 0;
+    const Shapes  shapes    = has_cells ? Shapes(fe_values) : Shapes();
+    const ShapesT shapes_T  = has_cells ? ShapesT(fe_values_T) : ShapesT();
+    // M/dt - A/(2Re), formed once here rather than per cell (the same doubles)
+    const ExplicitCellMatrix<dim, dim> explicit_matrix(shapes, local_mass, local_stiffness, dt, -0.5 * nu);
 
     unsigned int k = 0; // the cell's row in the tables
     for (const auto &cell : dof_u.active_cell_iterators())
@@ -324,12 +328,12 @@ namespace dlmfd
           velocity_cells->get(u_nm1_array, k, local_u_old);
           temperature_cells->get(T_n_array, k, local_T);
           temperature_cells->get(T_nm1_array, k, local_T_old);
-          vector_values(shapes, component, local_u, u_n);
-          vector_values(shapes, component, local_u_old, u_nm1);
-          vector_gradients(shapes, component, local_u, grad_u_n);
-          vector_gradients(shapes, component, local_u_old, grad_u_nm1);
-          scalar_values(shapes_T, local_T, T_n);
-          scalar_values(shapes_T, local_T_old, T_nm1);
+          shapes.values(local_u, u_n);
+          shapes.values(local_u_old, u_nm1);
+          shapes.gradients(local_u, grad_u_n);
+          shapes.gradients(local_u_old, grad_u_nm1);
+          shapes_T.values(local_T, T_n);
+          shapes_T.values(local_T_old, T_nm1);
           if (!momentum_source_value)
             {
               fe_points.reinit(cell);
@@ -337,32 +341,36 @@ namespace dlmfd
             }
 
           // (M/dt - A/(2Re)) u^n
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              double s = 0;
-              for (const auto &[j, a] : explicit_rows[i])
-                s += a * local_u(j);
-              cell_rhs(i) = s;
-            }
+          explicit_matrix.vmult(local_u, cell_rhs);
           // + 1/2 (3 G^n - G^{n-1}) + f, G = -u.grad u - (Gr/Re^2) T g/|g|  (49)
-          for (unsigned int q = 0; q < n_q; ++q)
+          for (unsigned int q = 0; q < q_points; ++q)
             {
-              const Tensor<1, dim> G_n   = -(grad_u_n[q] * u_n[q]) - c_buoy * T_n[q] * g_hat;
-              const Tensor<1, dim> G_nm1 = -(grad_u_nm1[q] * u_nm1[q]) - c_buoy * T_nm1[q] * g_hat;
-              Tensor<1, dim>       rhs   = 1.5 * G_n - 0.5 * G_nm1;
-              for (unsigned int d = 0; d < dim; ++d)
-                rhs[d] += f[q][d];
+              double rhs[dim];
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  // (grad u) u, summed over d in the order of Tensor<2>*Tensor<1>
+                  double convection_n = grad_u_n[q][c][0] * u_n[q][0], convection_nm1 = grad_u_nm1[q][c][0] * u_nm1[q][0];
+                  for (unsigned int d = 1; d < dim; ++d)
+                    {
+                      convection_n += grad_u_n[q][c][d] * u_n[q][d];
+                      convection_nm1 += grad_u_nm1[q][c][d] * u_nm1[q][d];
+                    }
+                  const double G_n   = -convection_n - c_buoy * T_n[q][0] * g_hat[c];
+                  const double G_nm1 = -convection_nm1 - c_buoy * T_nm1[q][0] * g_hat[c];
+                  rhs[c]             = 1.5 * G_n - 0.5 * G_nm1 + f[q][c];
+                }
               // rhs . phi_i: phi_i has the one component component[i]
-              for (unsigned int i = 0; i < n; ++i)
-                cell_rhs(i) += rhs[component[i]] * shapes.shape_value(i, q) * shapes.JxW(q);
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                cell_rhs[i] += rhs[shapes.component[i]] * shapes.value[i][q] * shapes.JxW[q];
             }
           if (velocity_cells->is_interior(k))
             velocity_cells->add(cell_rhs, k, rhs_array);
           else
             {
               velocity_cells->get_dof_indices(k, dofs_u);
+              std::copy(std::begin(cell_rhs), std::end(cell_rhs), boundary_rhs.begin());
               // the local viscous matrix carries the wall velocities into the rhs
-              constraints_u.distribute_local_to_global(cell_rhs, dofs_u, viscous_rhs, local_viscous);
+              constraints_u.distribute_local_to_global(boundary_rhs, dofs_u, viscous_rhs, local_viscous);
             }
           ++k;
         }
@@ -411,8 +419,8 @@ namespace dlmfd
       }
     // first guess: u^n extrapolated, 2 u^n - u^{n-1}, O(dt^2) from u#
     // where u^n is O(dt) from it (fewer CG iterations to the same residual)
-    u_owned = u_previous;
-    u_sharp = u_current;
+    velocity_exchange->copy_owned(u_previous, u_owned);
+    velocity_exchange->copy_owned(u_current, u_sharp);
     u_sharp.sadd(2., -1., u_owned);
     {
       const ProfileScope scope("flow: viscous CG");
@@ -500,7 +508,7 @@ namespace dlmfd
   double FlowSolver<dim>::max_divergence() const
   {
     TrilinosWrappers::MPI::Vector div(owned_p, mesh.communicator());
-    u_owned = u_current;
+    velocity_exchange->copy_owned(u_current, u_owned);
     divergence.vmult(div, u_owned);
     const double h = mesh.cell_size();
     return div.linfty_norm() / std::pow(h, dim);

@@ -41,17 +41,16 @@ namespace dlmfd
     assemble_operators();
 
     const MPI_Comm comm = mesh.communicator();
+    // the vectors of one layout share one Epetra map (FlowSolver::setup)
     T_current.reinit(owned, relevant, comm);
-    T_previous.reinit(owned, relevant, comm);
-    T_new.reinit(owned, relevant, comm);
+    T_previous.reinit(T_current);
+    T_new.reinit(T_current);
     rhs.reinit(owned, comm);
-    rhs_unconstrained.reinit(owned, comm);
-    T_owned.reinit(owned, comm);
-    source_scratch.reinit(owned, comm);
-    T_guess.reinit(owned, comm);
+    for (auto *v : {&rhs_unconstrained, &T_owned, &source_scratch, &T_guess})
+      v->reinit(rhs);
     temperature_cells = std::make_unique<CellDofTable<dim>>(dof_T, T_current, &rhs, &constraints_T);
-    temperature_exchange = std::make_unique<FieldExchange>(constraints_T, owned, relevant, comm);
-    homogeneous_exchange = std::make_unique<FieldExchange>(constraints_T_hom, owned, relevant, comm);
+    temperature_exchange = std::make_unique<FieldExchange>(constraints_T, rhs, T_current);
+    homogeneous_exchange = std::make_unique<FieldExchange>(constraints_T_hom, rhs, T_current);
 
     wall_dofs = wall_flux_dofs(dof_T, mesh, parameters.boundary);
   }
@@ -184,23 +183,30 @@ namespace dlmfd
                                                                          first->index(), velocity.dof_handler));
       }
 
-    const unsigned int               n   = fe.n_dofs_per_cell();
-    const unsigned int               n_q = quadrature.size();
-    std::vector<Tensor<1, dim>>      u_n(n_q), u_nm1(n_q), grad_T_n(n_q), grad_T_nm1(n_q);
-    std::vector<double>              Q(n_q), T_n_values(n_q), T_nm1_values(n_q);
-    const bool conservative = parameters.fe.temperature_convection == FiniteElementParameters::Convection::conservative;
-    Vector<double>                   local_T(n), local_T_old(n), local_u(fe_values_u.dofs_per_cell),
-      local_u_old(fe_values_u.dofs_per_cell), cell_rhs(n);
-    std::vector<types::global_dof_index> dofs(n);
-    const std::vector<unsigned int>      velocity_component = shape_components(velocity.dof_handler->get_fe());
+    using Shapes                   = Q1CellShapes<dim, 1>;
+    using ShapesU                  = Q1CellShapes<dim, dim>;
+    constexpr unsigned int n_dofs  = Shapes::n_dofs;
+    constexpr unsigned int n_dofsU = ShapesU::n_dofs;
+    constexpr unsigned int n_q     = Shapes::n_q;
+    AssertThrow(fe.n_dofs_per_cell() == n_dofs && quadrature.size() == n_q && velocity_cells->dofs_per_cell() == n_dofsU,
+                ExcMessage("the temperature right-hand side expects Q1 velocity and temperature with 2 points per "
+                           "direction"));
+    std::vector<double> Q(n_q);
     if (heat_source_value)
       std::fill(Q.begin(), Q.end(), (*heat_source_value)[0]);
-    // the rows of M/dt - (1 - theta) kappa A, each entry formed once here
-    const auto explicit_rows = nonzero_rows(local_mass, local_stiffness, dt, -(1. - theta) * kappa);
+    const bool conservative = parameters.fe.temperature_convection == FiniteElementParameters::Convection::conservative;
+    double     u_n[n_q][dim], u_nm1[n_q][dim], grad_T_n[n_q][1][dim], grad_T_nm1[n_q][1][dim], T_n_values[n_q][1],
+      T_nm1_values[n_q][1];
+    double                               local_T[n_dofs], local_T_old[n_dofs], local_u[n_dofsU], local_u_old[n_dofsU],
+      cell_rhs[n_dofs];
+    Vector<double>                       boundary_rhs(n_dofs);
+    std::vector<types::global_dof_index> dofs(n_dofs);
     // (fe_values is set on a rank's first cell: a rank without cells has no table)
-    const bool            has_cells = temperature_cells->n_cells() > 0;
-    const ShapeTable<dim> shapes   = has_cells ? ShapeTable<dim>(fe_values) : ShapeTable<dim>();
-    const ShapeTable<dim> shapes_u = has_cells ? ShapeTable<dim>(fe_values_u) : ShapeTable<dim>();
+    const bool    has_cells = temperature_cells->n_cells() > 0;
+    const Shapes  shapes    = has_cells ? Shapes(fe_values) : Shapes();
+    const ShapesU shapes_u  = has_cells ? ShapesU(fe_values_u) : ShapesU();
+    // M/dt - (1 - theta) kappa A, formed once here
+    const ExplicitCellMatrix<dim, 1> explicit_matrix(shapes, local_mass, local_stiffness, dt, -(1. - theta) * kappa);
 
     unsigned int k = 0; // the cell's row in the tables
     for (const auto &cell : dof_T.active_cell_iterators())
@@ -210,17 +216,17 @@ namespace dlmfd
           velocity_cells->get(u_nm1_array, k, local_u_old);
           temperature_cells->get(T_n_array, k, local_T);
           temperature_cells->get(T_nm1_array, k, local_T_old);
-          vector_values(shapes_u, velocity_component, local_u, u_n);
-          vector_values(shapes_u, velocity_component, local_u_old, u_nm1);
+          shapes_u.values(local_u, u_n);
+          shapes_u.values(local_u_old, u_nm1);
           if (conservative)
             {
-              scalar_values(shapes, local_T, T_n_values);
-              scalar_values(shapes, local_T_old, T_nm1_values);
+              shapes.values(local_T, T_n_values);
+              shapes.values(local_T_old, T_nm1_values);
             }
           else
             {
-              scalar_gradients(shapes, local_T, grad_T_n);
-              scalar_gradients(shapes, local_T_old, grad_T_nm1);
+              shapes.gradients(local_T, grad_T_n);
+              shapes.gradients(local_T_old, grad_T_nm1);
             }
           if (!heat_source_value)
             {
@@ -228,13 +234,7 @@ namespace dlmfd
               heat_source->value_list(fe_points.get_quadrature_points(), Q);
             }
 
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              double s = 0;
-              for (const auto &[j, a] : explicit_rows[i])
-                s += a * local_T(j);
-              cell_rhs(i) = s;
-            }
+          explicit_matrix.vmult(local_T, cell_rhs);
           for (unsigned int q = 0; q < n_q; ++q)
             {
               // Adams-Bashforth convection and the heat source of (60)
@@ -242,16 +242,29 @@ namespace dlmfd
                 {
                   // -int div(u T) Y = int T u . grad Y (u = 0 or periodic on the walls):
                   // sums to zero over all Y, whatever div u is
-                  const Tensor<1, dim> flux = 1.5 * T_n_values[q] * u_n[q] - 0.5 * T_nm1_values[q] * u_nm1[q];
-                  for (unsigned int i = 0; i < n; ++i)
-                    cell_rhs(i) += (flux * shapes.shape_grad(i, q) + Q[q] * shapes.shape_value(i, q)) *
-                                   shapes.JxW(q);
+                  double flux[dim];
+                  for (unsigned int d = 0; d < dim; ++d)
+                    flux[d] = 1.5 * T_n_values[q][0] * u_n[q][d] - 0.5 * T_nm1_values[q][0] * u_nm1[q][d];
+                  for (unsigned int i = 0; i < n_dofs; ++i)
+                    {
+                      // flux . grad Y_i, summed over d in the order of Tensor<1>*Tensor<1>
+                      double flux_grad = flux[0] * shapes.grad[i][q][0];
+                      for (unsigned int d = 1; d < dim; ++d)
+                        flux_grad += flux[d] * shapes.grad[i][q][d];
+                      cell_rhs[i] += (flux_grad + Q[q] * shapes.value[i][q]) * shapes.JxW[q];
+                    }
                 }
               else
                 {
-                  const double f = -(1.5 * (u_n[q] * grad_T_n[q]) - 0.5 * (u_nm1[q] * grad_T_nm1[q])) + Q[q];
-                  for (unsigned int i = 0; i < n; ++i)
-                    cell_rhs(i) += f * shapes.shape_value(i, q) * shapes.JxW(q);
+                  double convection_n = u_n[q][0] * grad_T_n[q][0][0], convection_nm1 = u_nm1[q][0] * grad_T_nm1[q][0][0];
+                  for (unsigned int d = 1; d < dim; ++d)
+                    {
+                      convection_n += u_n[q][d] * grad_T_n[q][0][d];
+                      convection_nm1 += u_nm1[q][d] * grad_T_nm1[q][0][d];
+                    }
+                  const double f = -(1.5 * convection_n - 0.5 * convection_nm1) + Q[q];
+                  for (unsigned int i = 0; i < n_dofs; ++i)
+                    cell_rhs[i] += f * shapes.value[i][q] * shapes.JxW[q];
                 }
             }
           if (temperature_cells->is_interior(k))
@@ -262,8 +275,9 @@ namespace dlmfd
           else
             {
               temperature_cells->get_dof_indices(k, dofs);
-              rhs_unconstrained.add(dofs, cell_rhs);
-              constraints_T.distribute_local_to_global(cell_rhs, dofs, rhs, local_system);
+              std::copy(std::begin(cell_rhs), std::end(cell_rhs), boundary_rhs.begin());
+              rhs_unconstrained.add(dofs, boundary_rhs);
+              constraints_T.distribute_local_to_global(boundary_rhs, dofs, rhs, local_system);
             }
           ++k;
         }
@@ -281,8 +295,8 @@ namespace dlmfd
       }
     // first guess: T^n extrapolated, 2 T^n - T^{n-1} (O(dt^2) from T^{n+1})
     TrilinosWrappers::MPI::Vector &T = T_owned;
-    T_guess = T_previous;
-    T       = T_current;
+    temperature_exchange->copy_owned(T_previous, T_guess);
+    temperature_exchange->copy_owned(T_current, T);
     T.sadd(2., -1., T_guess);
     {
       const ProfileScope scope("temperature: CG");

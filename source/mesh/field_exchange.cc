@@ -1,18 +1,43 @@
 #include <dlmfd/mesh/field_exchange.h>
 
+#include <deal.II/lac/trilinos_index_access.h>
+
 #include <map>
 
 namespace dlmfd
 {
   FieldExchange::FieldExchange(const AffineConstraints<double> &constraints, const IndexSet &owned_dofs,
                                const IndexSet &relevant, const MPI_Comm comm)
-    : owned(owned_dofs)
   {
     // the layouts deal.II gives these index sets (TrilinosWrappers::MPI::Vector::reinit)
-    const TrilinosWrappers::MPI::Vector owned_layout(owned_dofs, comm), ghosted_layout(owned_dofs, relevant, comm);
+    plan(constraints, TrilinosWrappers::MPI::Vector(owned_dofs, comm),
+         TrilinosWrappers::MPI::Vector(owned_dofs, relevant, comm));
+  }
+
+  FieldExchange::FieldExchange(const AffineConstraints<double>     &constraints,
+                               const TrilinosWrappers::MPI::Vector &owned_layout,
+                               const TrilinosWrappers::MPI::Vector &ghosted_layout)
+  {
+    AssertThrow(!owned_layout.has_ghost_elements() &&
+                  owned_layout.locally_owned_elements() == ghosted_layout.locally_owned_elements(),
+                ExcMessage("FieldExchange: an owned and a ghosted layout of the same DoFs are needed"));
+    plan(constraints, owned_layout, ghosted_layout);
+  }
+
+  void FieldExchange::plan(const AffineConstraints<double> &constraints, const TrilinosWrappers::MPI::Vector &owned_layout,
+                           const TrilinosWrappers::MPI::Vector &ghosted_layout)
+  {
+    owned                              = owned_layout.locally_owned_elements();
+    const IndexSet &owned_dofs         = owned;
     owned_map        = std::make_unique<Epetra_BlockMap>(owned_layout.trilinos_vector().Map());
     ghosted_map      = std::make_unique<Epetra_BlockMap>(ghosted_layout.trilinos_vector().Map());
     owned_to_ghosted = std::make_unique<Epetra_Import>(*ghosted_map, *owned_map);
+    owned_in_ghosted.resize(owned_map->NumMyElements());
+    for (int i = 0; i < owned_map->NumMyElements(); ++i)
+      {
+        owned_in_ghosted[i] = ghosted_map->LID(TrilinosWrappers::global_index(*owned_map, i));
+        AssertThrow(owned_in_ghosted[i] >= 0, ExcMessage("FieldExchange: an owned DoF is not in the ghosted layout"));
+      }
 
     std::map<types::global_dof_index, int>         master_index;
     std::vector<TrilinosWrappers::types::int_type> master_gids;
@@ -60,5 +85,34 @@ namespace dlmfd
                 ExcMessage("FieldExchange::update_ghosts needs vectors of the layouts it was made for"));
     const int error = y.trilinos_vector().Import(x.trilinos_vector(), *owned_to_ghosted, Insert);
     AssertThrow(error == 0, ExcMessage("the ghost exchange of a field failed"));
+  }
+
+  namespace
+  {
+    /// Whether @p a and @p b have the same entries on this rank, without
+    /// Epetra_BlockMap::SameAs (which takes an MPI_Allreduce unless the two
+    /// share their data).
+    bool same_local_layout(const Epetra_BlockMap &a, const Epetra_BlockMap &b)
+    {
+      if (a.SameBlockMapDataAs(b))
+        return true;
+      if (a.NumMyElements() != b.NumMyElements())
+        return false;
+      for (int i = 0; i < a.NumMyElements(); ++i)
+        if (TrilinosWrappers::global_index(a, i) != TrilinosWrappers::global_index(b, i))
+          return false;
+      return true;
+    }
+  } // namespace
+
+  void FieldExchange::copy_owned(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const
+  {
+    AssertThrow(same_local_layout(x.trilinos_vector().Map(), *ghosted_map) &&
+                  same_local_layout(y.trilinos_vector().Map(), *owned_map),
+                ExcMessage("FieldExchange::copy_owned needs vectors of the layouts it was made for"));
+    const double *from = x.trilinos_vector()[0];
+    double       *to   = y.trilinos_vector()[0];
+    for (std::size_t i = 0; i < owned_in_ghosted.size(); ++i)
+      to[i] = from[owned_in_ghosted[i]];
   }
 } // namespace dlmfd

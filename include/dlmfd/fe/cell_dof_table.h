@@ -69,6 +69,14 @@ namespace dlmfd
       for (unsigned int i = 0; i < n; ++i)
         values(i) = array[lid[i]];
     }
+    /// The same into a fixed-size array (the Q1 kernels of cell_values.h).
+    template <std::size_t n_dofs>
+    void get(const double *array, const unsigned int cell, double (&values)[n_dofs]) const
+    {
+      const int *lid = &ghosted_lid[cell * n_dofs];
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        values[i] = array[lid[i]];
+    }
     /// Whether every DoF of @p cell is owned here and unconstrained.
     bool is_interior(const unsigned int cell) const { return interior[cell]; }
     /// array[DoF i of @p cell] += values(i), for an interior cell (owned_values_of()).
@@ -77,6 +85,14 @@ namespace dlmfd
       const int *lid = &owned_lid[cell * n];
       for (unsigned int i = 0; i < n; ++i)
         array[lid[i]] += values(i);
+    }
+    /// The same from a fixed-size array.
+    template <std::size_t n_dofs>
+    void add(const double (&values)[n_dofs], const unsigned int cell, double *array) const
+    {
+      const int *lid = &owned_lid[cell * n_dofs];
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        array[lid[i]] += values[i];
     }
     /// The global DoF indices of @p cell, in the cell's local order.
     void get_dof_indices(const unsigned int cell, std::vector<types::global_dof_index> &indices) const

@@ -33,25 +33,6 @@ namespace dlmfd
     }
   };
 
-  /// The nonzero entries, row by row, of the local matrix M/dt + b K (the
-  /// explicit half of a Crank-Nicolson step), formed once for all cells; the
-  /// same doubles as M_ij / dt - c K_ij formed per cell, so the sums of the
-  /// right-hand-side loops do not change. The zero entries (the velocity's
-  /// cross-component ones) are left out.
-  inline std::vector<std::vector<std::pair<unsigned int, double>>>
-  nonzero_rows(const FullMatrix<double> &M, const FullMatrix<double> &K, const double dt, const double b)
-  {
-    std::vector<std::vector<std::pair<unsigned int, double>>> rows(M.m());
-    for (unsigned int i = 0; i < M.m(); ++i)
-      for (unsigned int j = 0; j < M.n(); ++j)
-        {
-          const double a = M(i, j) / dt + b * K(i, j);
-          if (a != 0.)
-            rows[i].emplace_back(j, a);
-        }
-    return rows;
-  }
-
   /// The local mass and stiffness of the first owned cell of @p dofs (an
   /// FE_Q or an FESystem of one FE_Q): @p mass_quadrature for the mass (2x2
   /// Gauss: consistent; trapezoidal: lumped), @p quadrature for the stiffness.

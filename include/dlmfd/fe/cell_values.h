@@ -1,126 +1,146 @@
-// A finite element field at the quadrature points of one cell, from the
-// cell's DoF values read once (DoFCellAccessor::get_dof_values into a
-// vector the caller keeps).
+// A Q1 field at the quadrature points of one cell of the uniform fluid mesh,
+// from the cell's DoF values, and the explicit half of a Crank-Nicolson
+// step on them: the inner loops of the right-hand-side assemblies (the
+// fluid's (49) and the temperature's (60)).
 //
-// Why not FEValuesBase::get_function_values. In deal.II 9.4 each call
-// allocates an aligned Vector for the cell's DoF values and reads them again
-// from the (ghosted Trilinos) vector: with six such calls per cell in the
-// fluid right-hand side, malloc and free took a large share of the step
-// (doc/benchmarks.md, the profile of issue 18). The sums here run over the
-// shape functions in the same order as deal.II's, so the results are the
-// same to the last bit.
+// Why fixed sizes. Every cell of the mesh is a translate of one square with
+// a Q1 element (dim components for the velocity, one for the temperature)
+// and a rule of 2 points per direction (Gauss or trapezoidal), so the trip
+// counts of these loops are known when they are compiled: the compiler
+// unrolls them and keeps the sums in registers. With the sizes read at run
+// time (FEValues, Vector<double>, one function call per field) they were a
+// third of the FE step (doc/benchmarks.md, issue 18, fourth pass).
+//
+// The sums run over the shape functions in the same order as deal.II's
+// FEValues::get_function_values and FullMatrix::vmult over the nonzero
+// entries, so the results are the same to the last bit.
 #pragma once
 
-#include <deal.II/base/tensor.h>
+#include <deal.II/base/exceptions.h>
 #include <deal.II/fe/fe_values.h>
-#include <deal.II/lac/vector.h>
+#include <deal.II/lac/full_matrix.h>
 
-#include <algorithm>
-#include <vector>
+#include <array>
 
 namespace dlmfd
 {
   using namespace dealii;
 
-  /// The shape functions' components of a primitive element (FE_Q^dim:
-  /// each shape function has one nonzero component), looked up once.
-  /// The shape values, gradients and JxW of one FEValues (one cell of the
-  /// uniform mesh, which all cells are translates of) as plain tables: the
-  /// same doubles as FEValues::shape_value/shape_grad/JxW, read without
-  /// FEValues' per-call lookups for a system (the right-hand-side loops
-  /// read them some 100 times per cell). Gradients only if @p fe_values has them.
-  template <int dim>
-  class ShapeTable
+  /// The shape values, gradients and JxW of the first cell of a uniform Q1
+  /// mesh (an FE_Q(1) or an FESystem of @p n_components FE_Q(1)) at a rule
+  /// of 2 points per direction, as fixed-size tables.
+  template <int dim, int n_components>
+  class Q1CellShapes
   {
   public:
-    ShapeTable() = default; // a rank without cells
-    explicit ShapeTable(const FEValues<dim> &fe_values)
-      : n_q(fe_values.n_quadrature_points)
-      , values(fe_values.dofs_per_cell * n_q)
-      , JxW_values(n_q)
-    {
-      const bool gradients = (fe_values.get_update_flags() & update_gradients) != 0;
-      if (gradients)
-        grads.resize(values.size());
-      for (unsigned int i = 0; i < fe_values.dofs_per_cell; ++i)
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            values[i * n_q + q] = fe_values.shape_value(i, q);
-            if (gradients)
-              grads[i * n_q + q] = fe_values.shape_grad(i, q);
-          }
-      if (fe_values.get_update_flags() & update_JxW_values)
-        for (unsigned int q = 0; q < n_q; ++q)
-          JxW_values[q] = fe_values.JxW(q);
-    }
-    double                shape_value(const unsigned int i, const unsigned int q) const { return values[i * n_q + q]; }
-    const Tensor<1, dim> &shape_grad(const unsigned int i, const unsigned int q) const { return grads[i * n_q + q]; }
-    double                JxW(const unsigned int q) const { return JxW_values[q]; }
+    static constexpr unsigned int n_vertices = 1u << dim; // DoFs per component
+    static constexpr unsigned int n_dofs     = n_components * n_vertices;
+    static constexpr unsigned int n_q        = 1u << dim;
 
-  private:
-    unsigned int                n_q = 0;
-    std::vector<double>         values;
-    std::vector<Tensor<1, dim>> grads;
-    std::vector<double>         JxW_values;
+    Q1CellShapes() = default; // a rank without cells
+    /// @p fe_values on the first cell, with update_values (and
+    /// update_gradients, update_JxW_values where these are used).
+    explicit Q1CellShapes(const FEValues<dim> &fe_values)
+    {
+      const auto &fe = fe_values.get_fe();
+      AssertThrow(fe.n_dofs_per_cell() == n_dofs && fe.n_components() == n_components &&
+                    fe.degree == 1 && fe_values.n_quadrature_points == n_q,
+                  ExcMessage("Q1CellShapes: the element is not Q1 with " + std::to_string(n_components) +
+                             " components, or the rule has not 2 points per direction"));
+      const UpdateFlags flags = fe_values.get_update_flags();
+      std::array<unsigned int, n_components> count{};
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        {
+          component[i]                           = fe.system_to_component_index(i).first;
+          dof_of[component[i]][count[component[i]]++] = i;
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              value[i][q] = fe_values.shape_value(i, q);
+              if (flags & update_gradients)
+                for (unsigned int d = 0; d < dim; ++d)
+                  grad[i][q][d] = fe_values.shape_grad(i, q)[d];
+            }
+        }
+      if (flags & update_JxW_values)
+        for (unsigned int q = 0; q < n_q; ++q)
+          JxW[q] = fe_values.JxW(q);
+    }
+
+    /// out[q][c] = sum_i u_i phi_i(x_q), over the shape functions i of component c.
+    void values(const double (&u)[n_dofs], double (&out)[n_q][n_components]) const
+    {
+      for (unsigned int q = 0; q < n_q; ++q)
+        for (unsigned int c = 0; c < n_components; ++c)
+          {
+            double s = 0;
+            for (unsigned int v = 0; v < n_vertices; ++v)
+              s += u[dof_of[c][v]] * value[dof_of[c][v]][q];
+            out[q][c] = s;
+          }
+    }
+
+    /// out[q][c][d] = sum_i u_i d phi_i/dx_d (x_q), over the shape functions i of component c.
+    void gradients(const double (&u)[n_dofs], double (&out)[n_q][n_components][dim]) const
+    {
+      for (unsigned int q = 0; q < n_q; ++q)
+        for (unsigned int c = 0; c < n_components; ++c)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              double s = 0;
+              for (unsigned int v = 0; v < n_vertices; ++v)
+                s += u[dof_of[c][v]] * grad[dof_of[c][v]][q][d];
+              out[q][c][d] = s;
+            }
+    }
+
+    std::array<std::array<double, n_q>, n_dofs>                       value{};
+    std::array<std::array<std::array<double, dim>, n_q>, n_dofs>      grad{};
+    std::array<double, n_q>                                           JxW{};
+    std::array<unsigned int, n_dofs>                                  component{};
+    std::array<std::array<unsigned int, n_vertices>, n_components>    dof_of{}; // ascending
   };
 
-  template <int dim>
-  std::vector<unsigned int> shape_components(const FiniteElement<dim> &fe)
+  /// The local matrix M/dt + b K of the explicit half of a Crank-Nicolson
+  /// step, formed once for all cells (the same doubles as M_ij/dt + b K_ij
+  /// formed per cell), applied to a cell's values over the couplings of
+  /// equal components only (M and K of a system have no others).
+  template <int dim, int n_components>
+  class ExplicitCellMatrix
   {
-    std::vector<unsigned int> component(fe.n_dofs_per_cell());
-    for (unsigned int i = 0; i < component.size(); ++i)
-      component[i] = fe.system_to_component_index(i).first;
-    return component;
-  }
+  public:
+    using Shapes                         = Q1CellShapes<dim, n_components>;
+    static constexpr unsigned int n_dofs = Shapes::n_dofs;
 
-  /// values[q] = sum_i u_i phi_i(x_q) for a vector field of a primitive
-  /// element, @p component from shape_components().
-  template <typename Shapes, int dim>
-  void vector_values(const Shapes &fe_values, const std::vector<unsigned int> &component,
-                     const Vector<double> &dof_values, std::vector<Tensor<1, dim>> &values)
-  {
-    for (auto &v : values)
-      v = Tensor<1, dim>();
-    for (unsigned int i = 0; i < dof_values.size(); ++i)
-      if (dof_values(i) != 0.)
-        for (unsigned int q = 0; q < values.size(); ++q)
-          values[q][component[i]] += dof_values(i) * fe_values.shape_value(i, q);
-  }
+    ExplicitCellMatrix() = default;
+    ExplicitCellMatrix(const Shapes &shapes, const FullMatrix<double> &M, const FullMatrix<double> &K, const double dt,
+                       const double b)
+      : shapes(&shapes)
+    {
+      AssertThrow(M.m() == n_dofs && K.m() == n_dofs, ExcMessage("ExplicitCellMatrix: not a Q1 cell matrix"));
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        for (unsigned int j = 0; j < n_dofs; ++j)
+          {
+            a[i][j] = M(i, j) / dt + b * K(i, j);
+            AssertThrow(shapes.component[i] == shapes.component[j] || a[i][j] == 0.,
+                        ExcMessage("ExplicitCellMatrix: the local matrix couples two components"));
+          }
+    }
 
-  /// gradients[q] = sum_i u_i grad phi_i(x_q) (row c: the gradient of component c).
-  template <typename Shapes, int dim>
-  void vector_gradients(const Shapes &fe_values, const std::vector<unsigned int> &component,
-                        const Vector<double> &dof_values, std::vector<Tensor<2, dim>> &gradients)
-  {
-    for (auto &g : gradients)
-      g = Tensor<2, dim>();
-    for (unsigned int i = 0; i < dof_values.size(); ++i)
-      if (dof_values(i) != 0.)
-        for (unsigned int q = 0; q < gradients.size(); ++q)
-          gradients[q][component[i]] += dof_values(i) * fe_values.shape_grad(i, q);
-  }
+    /// out_i = sum_j a_ij u_j, j ascending.
+    void vmult(const double (&u)[n_dofs], double (&out)[n_dofs]) const
+    {
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        {
+          const auto &js = shapes->dof_of[shapes->component[i]];
+          double      s  = 0;
+          for (unsigned int v = 0; v < Shapes::n_vertices; ++v)
+            s += a[i][js[v]] * u[js[v]];
+          out[i] = s;
+        }
+    }
 
-  /// values[q] = sum_i T_i phi_i(x_q) for a scalar field.
-  template <typename Shapes>
-  void scalar_values(const Shapes &fe_values, const Vector<double> &dof_values, std::vector<double> &values)
-  {
-    std::fill(values.begin(), values.end(), 0.);
-    for (unsigned int i = 0; i < dof_values.size(); ++i)
-      if (dof_values(i) != 0.)
-        for (unsigned int q = 0; q < values.size(); ++q)
-          values[q] += dof_values(i) * fe_values.shape_value(i, q);
-  }
-
-  /// gradients[q] = sum_i T_i grad phi_i(x_q) for a scalar field.
-  template <typename Shapes, int dim>
-  void scalar_gradients(const Shapes &fe_values, const Vector<double> &dof_values,
-                        std::vector<Tensor<1, dim>> &gradients)
-  {
-    for (auto &g : gradients)
-      g = Tensor<1, dim>();
-    for (unsigned int i = 0; i < dof_values.size(); ++i)
-      if (dof_values(i) != 0.)
-        for (unsigned int q = 0; q < gradients.size(); ++q)
-          gradients[q] += dof_values(i) * fe_values.shape_grad(i, q);
-  }
+  private:
+    const Shapes                                            *shapes = nullptr;
+    std::array<std::array<double, n_dofs>, n_dofs>           a{};
+  };
 } // namespace dlmfd

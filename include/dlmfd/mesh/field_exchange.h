@@ -39,13 +39,27 @@ namespace dlmfd
     /// must be closed and must not change afterwards.
     FieldExchange(const AffineConstraints<double> &constraints, const IndexSet &owned, const IndexSet &relevant,
                   MPI_Comm comm);
+    /// The same for the layouts of @p owned_layout and @p ghosted_layout,
+    /// whose Epetra maps the exchange then shares: Epetra compares two maps
+    /// that share their data in O(1), others entry by entry and then over
+    /// all ranks (Epetra_BlockMap::SameAs, an MPI_Allreduce), and it does so
+    /// in every import and assignment. Vectors made by reinit() from these
+    /// two share the maps too.
+    FieldExchange(const AffineConstraints<double> &constraints, const TrilinosWrappers::MPI::Vector &owned_layout,
+                  const TrilinosWrappers::MPI::Vector &ghosted_layout);
 
     /// AffineConstraints::distribute(x) for a vector in the owned layout.
     void distribute(TrilinosWrappers::MPI::Vector &x) const;
     /// y = x, y in the ghosted layout (owned and ghost entries), x owned.
     void update_ghosts(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const;
+    /// y = the owned entries of x, x ghosted, y owned: a local copy. (The
+    /// assignment y = x between the two layouts builds an Epetra_Import at
+    /// every call, with collective communication on several ranks.)
+    void copy_owned(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const;
 
   private:
+    void     plan(const AffineConstraints<double> &constraints, const TrilinosWrappers::MPI::Vector &owned_layout,
+                  const TrilinosWrappers::MPI::Vector &ghosted_layout);
     IndexSet owned;
     // this rank's constrained DoFs: local index in the owned vector, the
     // inhomogeneity and the masters (index into master_values) with weights
@@ -56,6 +70,7 @@ namespace dlmfd
       std::vector<std::pair<int, double>> masters;
     };
     std::vector<Copy>              copies;
+    std::vector<int>               owned_in_ghosted; // the ghosted local index of each owned entry
     std::unique_ptr<Epetra_BlockMap> owned_map, ghosted_map; // the layouts of deal.II's vectors
     std::unique_ptr<Epetra_Map>      master_map;
     std::unique_ptr<Epetra_Vector> master_values;
