@@ -19,7 +19,6 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_vector.h>
-#include <deal.II/lac/vector.h>
 
 #include <Epetra_BlockMap.h>
 
@@ -62,14 +61,8 @@ namespace dlmfd
     /// The local array of @p owned for add(); throws if its layout is not the table's.
     double *owned_values_of(TrilinosWrappers::MPI::Vector &owned) const;
 
-    /// values(i) = the entry of DoF i of cell @p cell in @p array (from values_of()).
-    void get(const double *array, const unsigned int cell, Vector<double> &values) const
-    {
-      const int *lid = &ghosted_lid[cell * n];
-      for (unsigned int i = 0; i < n; ++i)
-        values(i) = array[lid[i]];
-    }
-    /// The same into a fixed-size array (the Q1 kernels of cell_values.h).
+    /// values[i] = the entry of DoF i of cell @p cell in @p array (from
+    /// values_of()); n_dofs = dofs_per_cell().
     template <std::size_t n_dofs>
     void get(const double *array, const unsigned int cell, double (&values)[n_dofs]) const
     {
@@ -79,14 +72,7 @@ namespace dlmfd
     }
     /// Whether every DoF of @p cell is owned here and unconstrained.
     bool is_interior(const unsigned int cell) const { return interior[cell]; }
-    /// array[DoF i of @p cell] += values(i), for an interior cell (owned_values_of()).
-    void add(const Vector<double> &values, const unsigned int cell, double *array) const
-    {
-      const int *lid = &owned_lid[cell * n];
-      for (unsigned int i = 0; i < n; ++i)
-        array[lid[i]] += values(i);
-    }
-    /// The same from a fixed-size array.
+    /// array[DoF i of @p cell] += values[i], for an interior cell (owned_values_of()).
     template <std::size_t n_dofs>
     void add(const double (&values)[n_dofs], const unsigned int cell, double *array) const
     {

@@ -7,9 +7,9 @@
 // a Q1 element (dim components for the velocity, one for the temperature)
 // and a rule of 2 points per direction (Gauss or trapezoidal), so the trip
 // counts of these loops are known when they are compiled: the compiler
-// unrolls them and keeps the sums in registers. With the sizes read at run
-// time (FEValues, Vector<double>, one function call per field) they were a
-// third of the FE step (doc/benchmarks.md, issue 18, fourth pass).
+// unrolls them and keeps the sums in registers, where sizes read at run
+// time (FEValues, Vector<double>, one out-of-line call per field) kept it
+// from doing so (doc/benchmarks.md, issue 18, fourth pass).
 //
 // The sums run over the shape functions in the same order as deal.II's
 // FEValues::get_function_values and FullMatrix::vmult over the nonzero
