@@ -6,6 +6,19 @@
 
 namespace dlmfd
 {
+  std::vector<int> owned_entries(const TrilinosWrappers::MPI::Vector &x)
+  {
+    const Epetra_BlockMap &map = x.trilinos_vector().Map();
+    std::vector<int>       local;
+    local.reserve(x.locally_owned_size());
+    for (const auto i : x.locally_owned_elements())
+      {
+        local.push_back(map.LID(static_cast<TrilinosWrappers::types::int_type>(i)));
+        AssertThrow(local.back() >= 0, ExcMessage("owned_entries: an owned DoF is not in the vector's layout"));
+      }
+    return local;
+  }
+
   FieldExchange::FieldExchange(const AffineConstraints<double> &constraints, const IndexSet &owned_dofs,
                                const IndexSet &relevant, const MPI_Comm comm)
   {
@@ -32,12 +45,15 @@ namespace dlmfd
     owned_map        = std::make_unique<Epetra_BlockMap>(owned_layout.trilinos_vector().Map());
     ghosted_map      = std::make_unique<Epetra_BlockMap>(ghosted_layout.trilinos_vector().Map());
     owned_to_ghosted = std::make_unique<Epetra_Import>(*ghosted_map, *owned_map);
-    owned_in_ghosted.resize(owned_map->NumMyElements());
+    // deal.II's owned map lists the owned DoFs in ascending order, as
+    // owned_entries() does
+    owned_in_ghosted = owned_entries(ghosted_layout);
+    AssertThrow(static_cast<int>(owned_in_ghosted.size()) == owned_map->NumMyElements(),
+                ExcMessage("FieldExchange: the owned and the ghosted layouts do not own the same DoFs"));
     for (int i = 0; i < owned_map->NumMyElements(); ++i)
-      {
-        owned_in_ghosted[i] = ghosted_map->LID(TrilinosWrappers::global_index(*owned_map, i));
-        AssertThrow(owned_in_ghosted[i] >= 0, ExcMessage("FieldExchange: an owned DoF is not in the ghosted layout"));
-      }
+      AssertThrow(TrilinosWrappers::global_index(*ghosted_map, owned_in_ghosted[i]) ==
+                    TrilinosWrappers::global_index(*owned_map, i),
+                  ExcMessage("FieldExchange: the owned layout is not in ascending order"));
 
     std::map<types::global_dof_index, int>         master_index;
     std::vector<TrilinosWrappers::types::int_type> master_gids;

@@ -1,6 +1,7 @@
 #include <dlmfd/core/expression.h>
 #include <dlmfd/core/input_error.h>
 #include <dlmfd/core/profile.h>
+#include <dlmfd/mesh/field_exchange.h>
 #include <dlmfd/simulation/simulation.h>
 #include <dlmfd/simulation/stop_signals.h>
 
@@ -17,21 +18,32 @@ namespace dlmfd
 {
   namespace
   {
-    /// |a - b|_2 / |a|_2 of ghosted vectors (0 if a = 0; NaN if not finite),
-    /// with two owned scratch vectors.
-    double relative_change(const TrilinosWrappers::MPI::Vector &a, const TrilinosWrappers::MPI::Vector &b,
-                           TrilinosWrappers::MPI::Vector &scratch_a, TrilinosWrappers::MPI::Vector &scratch_d)
+    /// The local sums of a_i^2 and (a_i - b_i)^2 over the owned entries
+    /// @p owned of two vectors of one layout (ghosted or not; both made by
+    /// reinit() from the same index sets, so that a local index means the
+    /// same DoF in both: only the sizes are checked, Epetra's map
+    /// comparison would reduce over all ranks).
+    std::array<double, 2> local_change_sums(const TrilinosWrappers::MPI::Vector &a,
+                                            const TrilinosWrappers::MPI::Vector &b, const std::vector<int> &owned)
     {
-      if (scratch_a.size() != a.size())
+      AssertThrow(a.trilinos_vector().MyLength() == b.trilinos_vector().MyLength() &&
+                    static_cast<std::size_t>(a.locally_owned_size()) == owned.size(),
+                  ExcMessage("steady residual: the old and the new field have different layouts"));
+      const double *x = a.trilinos_vector()[0];
+      const double *y = b.trilinos_vector()[0];
+      std::array<double, 2> sums{{0., 0.}};
+      for (const int i : owned)
         {
-          scratch_a.reinit(a.locally_owned_elements(), a.get_mpi_communicator());
-          scratch_d.reinit(a.locally_owned_elements(), a.get_mpi_communicator());
+          sums[0] += x[i] * x[i];
+          sums[1] += (x[i] - y[i]) * (x[i] - y[i]);
         }
-      scratch_a = a;
-      scratch_d = b;
-      scratch_d -= scratch_a;
-      const double norm = scratch_a.l2_norm();
-      const double diff = scratch_d.l2_norm();
+      return sums;
+    }
+
+    /// |a - b|_2 / |a|_2 from the global sums (0 if a = 0; NaN if not finite).
+    double relative_change(const double sum_a, const double sum_difference)
+    {
+      const double norm = std::sqrt(sum_a), diff = std::sqrt(sum_difference);
       if (!std::isfinite(norm) || !std::isfinite(diff))
         return std::numeric_limits<double>::quiet_NaN();
       return norm > 0 ? diff / norm : diff;
@@ -392,10 +404,22 @@ namespace dlmfd
   template <int dim>
   double Simulation<dim>::steady_residual(const unsigned int step, const double time)
   {
-    auto &s = change_scratch;
-    const double change_u = relative_change(flow_solver->new_velocity(), flow_solver->velocity(), s[0], s[1]);
-    const double change_T =
-      relative_change(temperature_solver->new_temperature(), temperature_solver->temperature(), s[2], s[3]);
+    // the owned entries read in place and one reduction for both fields:
+    // an assignment into owned vectors and two norms would build an
+    // Epetra_Import per vector and reduce four times, every step
+    const auto &u_new = flow_solver->new_velocity(), &u = flow_solver->velocity();
+    const auto &T_new = temperature_solver->new_temperature(), &T = temperature_solver->temperature();
+    if (owned_velocity.empty() && owned_temperature.empty())
+      {
+        owned_velocity    = owned_entries(u_new);
+        owned_temperature = owned_entries(T_new);
+      }
+    const auto sums_u = local_change_sums(u_new, u, owned_velocity);
+    const auto sums_T = local_change_sums(T_new, T, owned_temperature);
+    std::array<double, 4> sums{{sums_u[0], sums_u[1], sums_T[0], sums_T[1]}};
+    Utilities::MPI::sum(ArrayView<const double>(sums.data(), 4), comm, ArrayView<double>(sums.data(), 4));
+    const double change_u = relative_change(sums[0], sums[1]);
+    const double change_T = relative_change(sums[2], sums[3]);
     const double change_multiplier =
       coupling && coupling->has_solid_temperature() ? coupling->solid_temperature()->multiplier_change() : 0.;
     const double residual = std::max({change_u, change_T, change_multiplier}) / parameters.time.time_step;

@@ -31,6 +31,11 @@ namespace dlmfd
 {
   using namespace dealii;
 
+  /// The local index in @p x of each DoF this rank owns, in the order of
+  /// the owned layout (ascending global index): the owned entries of a
+  /// ghosted vector, read without an exchange.
+  std::vector<int> owned_entries(const TrilinosWrappers::MPI::Vector &x);
+
   class FieldExchange
   {
   public:

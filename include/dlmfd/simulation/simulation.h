@@ -110,7 +110,7 @@ namespace dlmfd
 
     std::unique_ptr<ParticleCoupling> coupling; // null without particles
     TrilinosWrappers::MPI::Vector     force_u, force_T;
-    std::array<TrilinosWrappers::MPI::Vector, 4> change_scratch;
+    std::vector<int> owned_velocity, owned_temperature; // owned_entries() of the fields, for the steady residual
 
     Checkpoint<dim>                   checkpoints;
     CheckpointHeader                  resumed_from; // step 0: a fresh start
