@@ -213,9 +213,37 @@ namespace dlmfd
   template TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &,
                                                              double, MPI_Comm);
   template WallDofs wall_flux_dofs(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &);
+  template <int dim>
+  double vertical_transport(const DoFHandler<dim> &velocity_dofs, const TrilinosWrappers::MPI::Vector &u,
+                            const DoFHandler<dim> &temperature_dofs, const TrilinosWrappers::MPI::Vector &T)
+  {
+    AssertThrow(&velocity_dofs.get_triangulation() == &temperature_dofs.get_triangulation(),
+                ExcMessage("vertical_transport: the velocity and the temperature live on different meshes"));
+    const QGauss<dim>                quadrature(2);
+    FEValues<dim>                    u_values(velocity_dofs.get_fe(), quadrature, update_values | update_JxW_values);
+    FEValues<dim>                    T_values(temperature_dofs.get_fe(), quadrature, update_values);
+    const FEValuesExtractors::Scalar vertical(dim - 1);
+    std::vector<double>              v_q(quadrature.size()), T_q(quadrature.size());
+    double                           sum = 0.;
+    for (const auto &cell : velocity_dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          u_values.reinit(cell);
+          T_values.reinit(typename DoFHandler<dim>::active_cell_iterator(&cell->get_triangulation(), cell->level(),
+                                                                         cell->index(), &temperature_dofs));
+          u_values[vertical].get_function_values(u, v_q);
+          T_values.get_function_values(T, T_q);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            sum += v_q[q] * T_q[q] * u_values.JxW(q);
+        }
+    return Utilities::MPI::sum(sum, u.get_mpi_communicator());
+  }
+
   template std::vector<std::pair<double, double>> local_wall_values(const DoFHandler<2> &, const FluidMesh<2> &,
                                                                     const WallDofs &, unsigned int,
                                                                     const TrilinosWrappers::MPI::Vector &);
   template double kinetic_energy(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
+  template double vertical_transport(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &,
+                                     const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
   template double field_integral(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
 } // namespace dlmfd

@@ -2,6 +2,7 @@
 #include <dlmfd/core/input_error.h>
 #include <dlmfd/core/profile.h>
 #include <dlmfd/mesh/field_exchange.h>
+#include <dlmfd/mesh/field_layout.h>
 #include <dlmfd/simulation/simulation.h>
 #include <dlmfd/simulation/stop_signals.h>
 
@@ -120,7 +121,7 @@ namespace dlmfd
       {
         columns.push_back("heat_content");
         if (plate_system())
-          for (const char *c : {"k_e", "k_e_contact", "c", "k_d"})
+          for (const char *c : {"k_e", "k_e_contact", "c", "k_d", "k_e_bulk"})
             columns.push_back(c);
       }
     columns.push_back("wall_time");
@@ -196,6 +197,20 @@ namespace dlmfd
             row["k_e_contact"] = (nusselt[3] - solid.multiplier_wall_nusselt_numbers()[3]) / gradient;
             row["c"]   = c;
             row["k_d"] = 1. + c * phi;
+            // k_e_bulk: the heat flux across the plates as the mean over the
+            // whole cell of conduction (k_d of (81): the mean of k dT/dy is
+            // k_d times the gradient) minus convection, Pe <u_y T>, both in
+            // the units of (83). With no heat stored (a steady or
+            // statistically steady state) it equals the plate's k_e, with
+            // far less noise (each plate sees the fluctuations at one
+            // height). Left out: the solid's ((rho c)_r - 1) part of the
+            // convection, ((rho c)_r - 1) int_P u_y T_s, zero at rest or
+            // with rho_r c_pr = 1.
+            const double cell_area = parameters.geometry.length * parameters.geometry.height;
+            const double transport =
+              vertical_transport(flow_solver->velocity_dof_handler(), flow_solver->velocity(),
+                                 temperature_solver->dof_handler(), temperature_solver->temperature());
+            row["k_e_bulk"] = row["k_d"] - parameters.physics.peclet * transport / (cell_area * gradient);
           }
       }
     return row;

@@ -66,4 +66,12 @@ namespace dlmfd
   /// int T (2x2 Gauss) of a ghosted scalar field.
   template <int dim>
   double field_integral(const DoFHandler<dim> &dofs, const TrilinosWrappers::MPI::Vector &T);
+
+  /// int u_y T over the domain (the last velocity component, the direction
+  /// across the plates; the particles' interiors included): the convected
+  /// heat of a plate system, times the height. @p u and @p T are ghosted
+  /// fields of two DoF handlers on one triangulation.
+  template <int dim>
+  double vertical_transport(const DoFHandler<dim> &velocity_dofs, const TrilinosWrappers::MPI::Vector &u,
+                            const DoFHandler<dim> &temperature_dofs, const TrilinosWrappers::MPI::Vector &T);
 } // namespace dlmfd
