@@ -204,15 +204,6 @@ namespace dlmfd
     return Utilities::MPI::sum(sum, T.get_mpi_communicator());
   }
 
-  template void make_velocity_constraints(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &,
-                                          AffineConstraints<double> &);
-  template void make_temperature_constraints(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &,
-                                             AffineConstraints<double> &);
-  template TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &, double,
-                                                      MPI_Comm);
-  template TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &,
-                                                             double, MPI_Comm);
-  template WallDofs wall_flux_dofs(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &);
   template <int dim>
   double vertical_transport(const DoFHandler<dim> &velocity_dofs, const TrilinosWrappers::MPI::Vector &u,
                             const DoFHandler<dim> &temperature_dofs, const TrilinosWrappers::MPI::Vector &T)
@@ -239,11 +230,20 @@ namespace dlmfd
     return Utilities::MPI::sum(sum, u.get_mpi_communicator());
   }
 
+  template void make_velocity_constraints(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &,
+                                          AffineConstraints<double> &);
+  template void make_temperature_constraints(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &,
+                                             AffineConstraints<double> &);
+  template TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &, double,
+                                                      MPI_Comm);
+  template TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &,
+                                                             double, MPI_Comm);
+  template WallDofs wall_flux_dofs(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &);
   template std::vector<std::pair<double, double>> local_wall_values(const DoFHandler<2> &, const FluidMesh<2> &,
                                                                     const WallDofs &, unsigned int,
                                                                     const TrilinosWrappers::MPI::Vector &);
   template double kinetic_energy(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
+  template double field_integral(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
   template double vertical_transport(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &,
                                      const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
-  template double field_integral(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
 } // namespace dlmfd
