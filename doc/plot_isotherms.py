@@ -95,8 +95,11 @@ if args.increment or window:
     lines = (np.arange(np.ceil(low / args.increment), np.floor(high / args.increment) + 1) * args.increment
              if args.increment else np.linspace(low, high, args.levels + 2)[1:-1])
     fill = np.linspace(low, high, 4 * max(len(lines), 4) + 1) if high > low else 1
+    if len(lines) == 0:  # the field in the window lies between two contours: colours only
+        print("plot_isotherms: no isotherm within the window's range [%g, %g]; colours only" % (low, high))
 fig, ax = plt.subplots(figsize=(7 * min(2.5, (wx1 - wx0) / (wy1 - wy0)) + 1.5, 7))
-contours = ax.tricontour(grid, values, levels=lines, colors="k", linewidths=0.7)
+if len(np.atleast_1d(lines)):
+    ax.tricontour(grid, values, levels=lines, colors="k", linewidths=0.7)
 ax.tricontourf(grid, values, levels=fill, cmap="coolwarm", alpha=0.5)
 if args.arrows:
     # the VTU points are the nodes of the uniform mesh (each piece repeats

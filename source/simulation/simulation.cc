@@ -124,6 +124,9 @@ namespace dlmfd
           for (const char *c : {"k_e", "k_e_contact", "c", "k_d", "k_e_bulk"})
             columns.push_back(c);
       }
+    else if (plate_system()) // the fluid alone: the reference a suspension's k_e is read against
+      for (const char *c : {"k_e", "k_e_bulk"})
+        columns.push_back(c);
     columns.push_back("wall_time");
     return columns;
   }
@@ -206,14 +209,30 @@ namespace dlmfd
             // height). Left out: the solid's ((rho c)_r - 1) part of the
             // convection, ((rho c)_r - 1) int_P u_y T_s, zero at rest or
             // with rho_r c_pr = 1.
-            const double cell_area = parameters.geometry.length * parameters.geometry.height;
-            const double transport =
-              vertical_transport(flow_solver->velocity_dof_handler(), flow_solver->velocity(),
-                                 temperature_solver->dof_handler(), temperature_solver->temperature());
-            row["k_e_bulk"] = row["k_d"] - parameters.physics.peclet * transport / (cell_area * gradient);
+            row["k_e_bulk"] = row["k_d"] - convected_heat_flux() / gradient;
           }
       }
+    else if (plate_system())
+      {
+        // no particles (or none with a temperature of their own): k_d = k_f,
+        // and what convection adds (with fluctuating hydrodynamics, the
+        // fluid's own thermal motion) shows in k_e_bulk
+        const auto  &sides    = parameters.boundary.sides;
+        const double gradient = (sides[3].wall_temperature - sides[2].wall_temperature) / parameters.geometry.height;
+        row["k_e"]            = nusselt[3] / gradient;
+        row["k_e_bulk"]       = 1. - convected_heat_flux() / gradient;
+      }
     return row;
+  }
+
+  template <int dim>
+  double Simulation<dim>::convected_heat_flux() const
+  {
+    const double cell_area = parameters.geometry.length * parameters.geometry.height;
+    return parameters.physics.peclet *
+           vertical_transport(flow_solver->velocity_dof_handler(), flow_solver->velocity(),
+                              temperature_solver->dof_handler(), temperature_solver->temperature()) /
+           cell_area;
   }
 
   template <int dim>
