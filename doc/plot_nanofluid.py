@@ -4,7 +4,7 @@
 bench/nanofluid writes (doc/data/nanofluid_<cell>_history.csv); k_e solid,
 k_d dashed, with the paper's k_d/k_f of about 1.021; where the table has
 k_e_bulk (the cell's mean heat flux over the gradient), its moving mean over
-0.2 time units dash-dotted (the samples themselves fluctuate with the
+one time unit dash-dotted (the samples themselves fluctuate with the
 particles' velocities).
 
 usage: doc/plot_nanofluid.py TABLE [--out FILE.png]"""
@@ -29,9 +29,9 @@ for i, case in enumerate(dict.fromkeys((r["Re"], r["Pe"]) for r in rows)):
     bulk = [(tt, float(r["k_e_bulk"])) for tt, r in zip(t, (r for r in rows if (r["Re"], r["Pe"]) == case))
             if r.get("k_e_bulk")]
     if bulk:
-        moving = [sum(b for tb, b in bulk if abs(tb - ta) <= 0.1) / sum(1 for tb, b in bulk if abs(tb - ta) <= 0.1)
+        moving = [sum(b for tb, b in bulk if abs(tb - ta) <= 0.5) / sum(1 for tb, b in bulk if abs(tb - ta) <= 0.5)
                   for ta, _ in bulk]
-        ax.plot([tb for tb, _ in bulk], moving, "-.", color=colour, lw=1, label="k_e_bulk (moving mean, 0.2)")
+        ax.plot([tb for tb, _ in bulk], moving, "-.", color=colour, lw=1, label="k_e_bulk (moving mean over 1)")
 ax.axhline(1.021, color="k", ls=":", lw=0.8, label="the paper's k_d/k_f, 1.021")
 ax.set_xlabel("t")
 ax.set_ylabel("k / k_f")
