@@ -124,7 +124,7 @@ namespace dlmfd
           for (const char *c : {"k_e", "k_e_contact", "c", "k_d", "k_e_bulk"})
             columns.push_back(c);
       }
-    else if (plate_system()) // the fluid alone: the reference a suspension's k_e is read against
+    else if (!coupling && plate_system()) // the fluid alone: the reference a suspension's k_e is read against
       for (const char *c : {"k_e", "k_e_bulk"})
         columns.push_back(c);
     columns.push_back("wall_time");
@@ -182,8 +182,7 @@ namespace dlmfd
             // (83), c from the particles' boundary integrals (81)/(84) with
             // S_p the disk mesh's area (so that c is (k_r - 1) times the mean
             // dT_s/dy over the bulk gradient), k_d/k_f = 1 + c phi
-            const auto  &sides    = parameters.boundary.sides;
-            const double gradient = (sides[3].wall_temperature - sides[2].wall_temperature) / parameters.geometry.height;
+            const double gradient = plate_gradient();
             const auto   moment   = solid.boundary_flux_moment();
             const auto  &area     = solid.areas();
             double       c = 0., particle_area = 0.;
@@ -212,17 +211,23 @@ namespace dlmfd
             row["k_e_bulk"] = row["k_d"] - convected_heat_flux() / gradient;
           }
       }
-    else if (plate_system())
+    else if (!coupling && plate_system())
       {
-        // no particles (or none with a temperature of their own): k_d = k_f,
-        // and what convection adds (with fluctuating hydrodynamics, the
-        // fluid's own thermal motion) shows in k_e_bulk
-        const auto  &sides    = parameters.boundary.sides;
-        const double gradient = (sides[3].wall_temperature - sides[2].wall_temperature) / parameters.geometry.height;
+        // no particles: k_d = k_f, and what convection adds (with
+        // fluctuating hydrodynamics, the fluid's own thermal motion) shows
+        // in k_e_bulk
+        const double gradient = plate_gradient();
         row["k_e"]            = nusselt[3] / gradient;
         row["k_e_bulk"]       = 1. - convected_heat_flux() / gradient;
       }
     return row;
+  }
+
+  template <int dim>
+  double Simulation<dim>::plate_gradient() const
+  {
+    const auto &sides = parameters.boundary.sides;
+    return (sides[3].wall_temperature - sides[2].wall_temperature) / parameters.geometry.height;
   }
 
   template <int dim>

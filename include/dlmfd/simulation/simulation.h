@@ -97,6 +97,8 @@ namespace dlmfd
     const UzawaResult *temperature_uzawa() const;
     /// Dirichlet bottom and top plates at different temperatures (Fig. 12).
     bool plate_system() const;
+    /// The plate system's imposed gradient (T_top - T_bottom) / H.
+    double plate_gradient() const;
     /// Pe <u_y T>: the convected part of the mean vertical heat flux over
     /// the cell (in the units of (83), positive upwards).
     double convected_heat_flux() const;
