@@ -30,6 +30,22 @@ out = os.path.join(here, "figures", "settling_stokes_convergence.png")
 fig.savefig(out, dpi=110)
 print("wrote", out)
 
+def finish_error_figure(fig, ax, ylabel, title, name, legend_size):
+    """Log-log error against h/a with the 1 % line and h = a/8 marked; saved as figures/name."""
+    ax.axhline(1, color="0.6", lw=0.8, ls="--", label="1 %")
+    ax.axvline(1 / 8, color="0.8", lw=0.8)
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
+    ax.set_xlabel("h / a")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=legend_size)
+    fig.tight_layout()
+    out = os.path.join(here, "figures", name)
+    fig.savefig(out, dpi=110)
+    print("wrote", out)
+
+
 confinement = os.path.join(here, "data", "settling_stokes_confinement.csv")
 if os.path.exists(confinement):
     rows = list(csv.DictReader(open(confinement)))
@@ -40,19 +56,8 @@ if os.path.exists(confinement):
                 label="k = %g (%s)" % (float(k), sel[0]["reference"]))
     h = [1 / 32, 1 / 4]
     ax.plot(h, [0.3 * (x * 8) ** 2 for x in h], "k:", lw=1, label="slope 2")
-    ax.axhline(1, color="0.6", lw=0.8, ls="--", label="1 %")
-    ax.axvline(1 / 8, color="0.8", lw=0.8)
-    ax.set_xscale("log", base=2)
-    ax.set_yscale("log")
-    ax.set_xlabel("h / a")
-    ax.set_ylabel("|error of U_T| [%]")
-    ax.set_title("Stokes settling against the confinement (%s multiplier quadrature)" % rows[0]["multiplier_quadrature"],
-                 fontsize=10)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    out = os.path.join(here, "figures", "settling_stokes_confinement.png")
-    fig.savefig(out, dpi=110)
-    print("wrote", out)
+    finish_error_figure(fig, ax, "|error of U_T| [%]", "Stokes settling against the confinement (%s multiplier "
+                        "quadrature)" % rows[0]["multiplier_quadrature"], "settling_stokes_confinement.png", 8)
 
 time_step = os.path.join(here, "data", "settling_stokes_time_step.csv")
 if os.path.exists(time_step):  # bench/settling_stokes_time_step: the error split into mesh and time step
@@ -69,15 +74,5 @@ if os.path.exists(time_step):  # bench/settling_stokes_time_step: the error spli
                         alpha=0.3, label="k = %g: the mesh's (dt -> 0)" % float(k))
         ax.fill_between(h, part("error_dt_percent_first_order"), part("error_dt_percent_half_order"), color=colour,
                         alpha=0.3, hatch="//", label="k = %g: the time step's at dt = 0.01" % float(k))
-    ax.axhline(1, color="0.6", lw=0.8, ls="--", label="1 %")
-    ax.axvline(1 / 8, color="0.8", lw=0.8)
-    ax.set_xscale("log", base=2)
-    ax.set_yscale("log")
-    ax.set_xlabel("h / a")
-    ax.set_ylabel("|error of U_T| against the h, dt -> 0 limit [%]")
-    ax.set_title("Confined settling: the mesh's and the time step's errors", fontsize=10)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    out = os.path.join(here, "figures", "settling_stokes_time_step.png")
-    fig.savefig(out, dpi=110)
-    print("wrote", out)
+    finish_error_figure(fig, ax, "|error of U_T| against the h, dt -> 0 limit [%]",
+                        "Confined settling: the mesh's and the time step's errors", "settling_stokes_time_step.png", 7)
