@@ -464,6 +464,13 @@ namespace dlmfd
                       "paper's collocation-point-like scheme: T_s = T_f at the mesh nodes) or gauss "
                       "(T_s = T_f in the L2 sense; stabler for the simple scheme, whose explicit "
                       "multiplier the trapezoidal rule concentrates on single fluid nodes).");
+    prm.declare_entry("solid conduction", "solid mesh", Patterns::Selection("solid mesh|fluid gradient"),
+                      "Where the solid's excess conduction (k_r - 1)/Pe of (64) is evaluated: solid mesh "
+                      "(on T_s with the solid mesh's stiffness, the paper) or fluid gradient (with the "
+                      "fluid temperature's own gradient at quadrature points of the solid mesh, added "
+                      "to the fluid equation; the multiplier then carries the excess heat capacity "
+                      "only, and the steady operator stays positive definite for every k_r > 0, "
+                      "doc/method.md). fluid gradient needs solid temperature scheme = coupled primal.");
     prm.declare_entry("solid multiplier preconditioner", "particle", Patterns::Selection("particle|jacobi"),
                       "Preconditioner of the coupled scheme's Uzawa CG on lambda_T: particle (the "
                       "Schur complement of the particles alone, the fictitious fluid inside them "
@@ -614,6 +621,8 @@ namespace dlmfd
     }
     solid_quadrature    = prm.get("solid multiplier quadrature") == "trapezoidal" ? MultiplierQuadrature::trapezoidal :
                                                                                     MultiplierQuadrature::gauss;
+    solid_conduction = prm.get("solid conduction") == "solid mesh" ? SolidConduction::solid_mesh :
+                                                                      SolidConduction::fluid_gradient;
     solid_preconditioner = prm.get("solid multiplier preconditioner") == "particle" ?
                              SolidMultiplierPreconditioner::particle :
                              SolidMultiplierPreconditioner::jacobi;
@@ -833,6 +842,12 @@ namespace dlmfd
       fail({"particles"}, "solid temperature scheme",
            "coupled primal is implemented for the finite element discretisation only (it applies the "
            "fluid temperature operator, which the ADI step of the finite-difference path does not form)");
+    if (particles.thermal == ParticleParameters::ThermalCondition::solid_temperature &&
+        particles.solid_conduction == ParticleParameters::SolidConduction::fluid_gradient &&
+        particles.solid_scheme != ParticleParameters::SolidTemperatureScheme::coupled_primal)
+      fail({"particles"}, "solid conduction",
+           "fluid gradient needs solid temperature scheme = coupled primal (it adds the solid's "
+           "conduction to the fluid temperature operator, which only that form applies)");
     if (particles.brownian.model == BrownianParameters::Model::particle_force &&
         particles.motion != ParticleParameters::Motion::free)
       fail({"particles", "brownian motion"}, "brownian model", "a random force needs free particles (motion = free)");

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 
 namespace dlmfd
 {
@@ -57,7 +58,7 @@ namespace dlmfd
     IndexSet relevant;
     DoFTools::extract_locally_relevant_dofs(*field.dof_handler, relevant);
     const IndexSet &owned = field.dof_handler->locally_owned_dofs();
-    for (auto *v : {&force, &owned_scratch, &T_f, &chi})
+    for (auto *v : {&force, &owned_scratch, &T_f, &chi, &conduction_wall_heat})
       v->reinit(owned, comm);
     ghosted_scratch.reinit(owned, relevant, comm);
     fluid_mass_inverse = std::make_unique<FieldCorrection>(field, comm);
@@ -72,10 +73,28 @@ namespace dlmfd
     VectorTools::interpolate(disk.mapping(), disk.dof_handler(), *T0, T_s);
     T_s_old = T_s;
     T_s_new = T_s;
+    if (parameters.particles.solid_conduction == ParticleParameters::SolidConduction::fluid_gradient)
+      {
+        conduction = std::make_unique<SolidConduction>(parameters.geometry, comm);
+        conduction_moment.assign(particles.size(), 0.);
+        conduction_moment_new = conduction_moment;
+      }
 
     assemble_solid_operators();
     move(particles);
 
+    if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled_primal && !conduction &&
+        parameters.particles.conductivity_ratio < 1. && Utilities::MPI::this_mpi_process(comm) == 0)
+      std::cout << "dlmfd: warning: solid conduction = solid mesh with k_r = " << parameters.particles.conductivity_ratio
+                << " < 1 can make the coupled scheme's steady operator indefinite (the dilute c 8.6 % off at k_r = 0.2, "
+                   "h = a/8: doc/verification.md section 9); solid conduction = fluid gradient keeps it definite"
+                << std::endl;
+    if (conduction && parameters.particles.conductivity_ratio > 1. && Utilities::MPI::this_mpi_process(comm) == 0)
+      std::cout << "dlmfd: warning: solid conduction = fluid gradient with k_r = " << parameters.particles.conductivity_ratio
+                << " > 1 overestimates the particle's conduction (the fluid's Q1 field cannot bend inside the cells "
+                   "the particle cuts: k_e - 1 +3.9 % at k_r = 5, h = a/8); solid conduction = solid mesh is the "
+                   "more accurate there"
+                << std::endl;
     if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::simple)
       {
         // the heat-capacity part of the explicit coupling, in the limit of
@@ -138,10 +157,11 @@ namespace dlmfd
         mass.add(dofs, local_mass);
         stiffness.add(dofs, local_stiffness);
       }
-    // S_s of (64)
+    // S_s of (64); its conduction part in the fluid equation with `solid conduction = fluid gradient`
     solid_system.copy_from(mass);
     solid_system *= pp.excess_heat_capacity() / dt;
-    solid_system.add(parameters.fe.temperature_theta * pp.excess_conductivity() / parameters.physics.peclet, stiffness);
+    if (!conduction)
+      solid_system.add(parameters.fe.temperature_theta * pp.excess_conductivity() / parameters.physics.peclet, stiffness);
 
     // D_jk = sum_q w_q psi_j psi_k with the coupling rule: diagonal for the
     // trapezoidal rule (one shape per point), a mass matrix for Gauss
@@ -197,6 +217,8 @@ namespace dlmfd
   {
     disk.move(particles);
     C = std::make_unique<CouplingOperator>(disk, *field.dof_handler, *field.constraints, locator, comm);
+    if (conduction)
+      conduction->locate(particles, *field.dof_handler, *field.constraints, locator);
     if (parameters.particles.solid_scheme != ParticleParameters::SolidTemperatureScheme::coupled ||
         parameters.particles.solid_preconditioner != ParticleParameters::SolidMultiplierPreconditioner::jacobi)
       return;
@@ -213,12 +235,16 @@ namespace dlmfd
   void SolidTemperature::assemble_solid_rhs(const double time)
   {
     const auto &pp = parameters.particles;
-    // ((rho_r c_pr - 1) M_s/dt - (k_r - 1)/(2 Pe) A_s) T_s^n
+    // ((rho_r c_pr - 1) M_s/dt - (1 - theta)(k_r - 1)/Pe A_s) T_s^n (the
+    // conduction part in the fluid equation with `solid conduction = fluid gradient`)
     Vector<double> scratch(T_s.size());
     mass.vmult(b_s, T_s);
     b_s *= pp.excess_heat_capacity() / dt;
-    stiffness.vmult(scratch, T_s);
-    b_s.add(-(1. - parameters.fe.temperature_theta) * pp.excess_conductivity() / parameters.physics.peclet, scratch);
+    if (!conduction)
+      {
+        stiffness.vmult(scratch, T_s);
+        b_s.add(-(1. - parameters.fe.temperature_theta) * pp.excess_conductivity() / parameters.physics.peclet, scratch);
+      }
     // + int (Q_s - Q_f) psi at the mid-step time, as the fluid's source in (60)
     fluid_heat_source->set_time(time - 0.5 * dt);
     const QGauss<2>    quadrature(disk.gauss_points());
@@ -422,6 +448,11 @@ namespace dlmfd
     solid_system.vmult(u, t);
     apply_inverse_D(u, t);
     C->spread(t, y); // condensed: zero on the constrained rows, as y
+    if (conduction)
+      conduction->vmult_add(ghosted_scratch,
+                            parameters.fe.temperature_theta * parameters.particles.excess_conductivity() /
+                              parameters.physics.peclet,
+                            y);
   }
 
   void SolidTemperature::solve_coupled_primal(const double time)
@@ -449,6 +480,14 @@ namespace dlmfd
     rhs   = 0.;
     delta = 0.;
     C->spread(t, rhs);
+    const double theta = parameters.fe.temperature_theta;
+    const double kappa = pp.excess_conductivity() / parameters.physics.peclet;
+    if (conduction)
+      {
+        // the deficit's part that S_f T_0 does not carry: -kappa G (theta T_0 + (1 - theta) T_f^n)
+        conduction->vmult_add(*field.new_solution, -theta * kappa, rhs);
+        conduction->vmult_add(fluid.temperature(), -(1. - theta) * kappa, rhs);
+      }
     // MINRES (the operator is positive definite for k_r >= 1, and may not
     // be for k_r < 1 where the solid mesh resolves modes the fluid mesh does
     // not) measures the residual in the norm of its preconditioner, |r|_{S_f^-1}.
@@ -514,9 +553,25 @@ namespace dlmfd
     lambda += dlambda;
     lambda_of_fluid_step = lambda;
     // the wall fluxes see the whole multiplier force: C lambda^n went in
-    // with T_0, the rest is S_f delta
+    // with T_0, the rest is S_f delta; and the deficit's heat, whose part
+    // on the Dirichlet rows multiplier_wall_nusselt_numbers() adds
     force = 0.;
     C->spread(dlambda, force);
+    if (conduction)
+      {
+        conduction_wall_heat = 0.;
+        // -kappa G (theta T_f^{n+1} + (1 - theta) T_f^n)
+        const std::pair<const TrilinosWrappers::MPI::Vector *, double> levels[] = {
+          {&*field.new_solution, theta}, {&fluid.temperature(), 1. - theta}};
+        for (const auto &[level, weight] : levels)
+          {
+            conduction->vmult_add(*level, -weight * kappa, force);
+            conduction->vmult_add_on_dirichlet_rows(*level, -weight * kappa, conduction_wall_heat);
+          }
+        const auto integral = conduction->gradient_integrals(*field.new_solution);
+        for (unsigned int p = 0; p < integral.size(); ++p)
+          conduction_moment_new[p] = integral[p][1];
+      }
     fluid.add_to_flux_balance(force);
     last_result = {control.last_step(), control.last_value() / std::max(scale, 1e-300)};
   }
@@ -545,6 +600,8 @@ namespace dlmfd
   {
     T_s_old = T_s;
     T_s     = T_s_new;
+    if (conduction)
+      conduction_moment = conduction_moment_new;
   }
 
   void SolidTemperature::apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const
@@ -632,6 +689,8 @@ namespace dlmfd
   {
     // int_dP n_y T_s = int_P dT_s/dy (divergence theorem on the disk mesh)
     std::vector<double>         result(disk.n_particles(), 0.);
+    if (conduction)
+      return conduction_moment;
     const QGauss<2>             quadrature(disk.gauss_points());
     FEValues<2, 2>              values(disk.mapping(), disk.fe(), quadrature, update_gradients | update_JxW_values);
     std::vector<Tensor<1, 2>>   gradient(quadrature.size());
@@ -704,6 +763,8 @@ namespace dlmfd
       return {};
     owned_scratch = 0.;
     C->spread_on_dirichlet_rows(lambda_of_fluid_step, *field.constraints, owned_scratch);
+    if (conduction)
+      owned_scratch += conduction_wall_heat;
     return fluid.wall_nusselt_numbers(owned_scratch);
   }
 } // namespace dlmfd

@@ -184,7 +184,7 @@ namespace dlmfd
             // dT_s/dy over the bulk gradient), k_d/k_f = 1 + c phi
             const double gradient = plate_gradient();
             const auto   moment   = solid.boundary_flux_moment();
-            const auto  &area     = solid.areas();
+            const auto   area     = solid.conduction_areas();
             double       c = 0., particle_area = 0.;
             for (unsigned int p = 0; p < moment.size(); ++p)
               {

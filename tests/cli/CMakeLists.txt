@@ -75,6 +75,8 @@ dlmfd_cli_error_test(coupled_scheme_negative_diffusion "solid temperature scheme
 dlmfd_cli_error_test(coupled_primal_finite_difference "solid temperature scheme|coupled primal is implemented for the finite element"
   --set "particles/solid temperature scheme=coupled primal" --set "discretisation=finite difference"
   ${_dir}/../../prm/catalyst_particle.prm)
+dlmfd_cli_error_test(fluid_gradient_needs_primal "solid conduction|fluid gradient needs solid temperature scheme = coupled primal"
+  --set "particles/solid conduction=fluid gradient" ${_dir}/../../prm/catalyst_particle.prm)
 dlmfd_cli_error_test(simple_scheme_unstable "simple is unstable|rho_r c_pr - 1 = 0.8|use the coupled scheme"
   --set "particles/density ratio=1.8" --set "physics/Froude number=0.7957747155" --set "particles/solid multiplier quadrature=trapezoidal"
   --set "particles/solid temperature scheme=simple" --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/simple_unstable"
@@ -137,6 +139,13 @@ dlmfd_restart_test(settling 1 settling 0.2 0.4 --set "output/write vtu=true")
 dlmfd_restart_test(settling_2_ranks 2 settling 0.2 0.4)
 dlmfd_restart_test(catalyst_coupled 1 catalyst 0.1 0.2)
 dlmfd_restart_test(catalyst_coupled_2_ranks 2 catalyst 0.1 0.2)
+# the coupled primal scheme with the conduction on the fluid's gradient at (2, 0.2, 1): the
+# gradient the moving solid carries from one step to the next is in the checkpoint
+set(_catalyst_fluid_gradient --set "particles/solid temperature scheme=coupled primal"
+  --set "particles/solid conduction=fluid gradient" --set "particles/density ratio=2"
+  --set "particles/conductivity ratio=0.2" --set "physics/Froude number=0.636619772368")
+dlmfd_restart_test(catalyst_fluid_gradient 1 catalyst 0.1 0.2 ${_catalyst_fluid_gradient})
+dlmfd_restart_test(catalyst_fluid_gradient_2_ranks 2 catalyst 0.1 0.2 ${_catalyst_fluid_gradient})
 dlmfd_restart_test(fd_cavity 1 cavity 0.01 0.02 --set "discretisation=finite difference" --set "output/write vtu=false")
 dlmfd_restart_test(suspension 1 suspension 0.1 0.2)
 dlmfd_restart_test(suspension_2_ranks 2 suspension 0.1 0.2)

@@ -288,6 +288,12 @@ namespace dlmfd
       coupled_primal, // (63)-(65) with T_s and lambda_T eliminated: CG on T_f
       simple          // (66)-(67): lambda_T explicit
     };
+    /// Where the solid's excess conduction (k_r - 1)/Pe of (64) is evaluated.
+    enum class SolidConduction
+    {
+      solid_mesh,    // on T_s, with the solid mesh's stiffness A_s (the paper)
+      fluid_gradient // with T_f's own gradient over the particle, in the fluid equation (solid_conduction.h)
+    };
     /// The preconditioner of the coupled scheme's Uzawa CG on lambda_T.
     enum class SolidMultiplierPreconditioner
     {
@@ -334,6 +340,7 @@ namespace dlmfd
     SolidElement          solid_element           = SolidElement::polygon_q1;
     MultiplierQuadrature  solid_quadrature        = MultiplierQuadrature::trapezoidal; // for lambda_T
     SolidMultiplierPreconditioner solid_preconditioner = SolidMultiplierPreconditioner::particle;
+    SolidConduction       solid_conduction        = SolidConduction::solid_mesh;
     /// rho_r c_pr - 1 and k_r - 1: the solid's excess over the fictitious fluid in (64).
     double excess_heat_capacity() const { return density_ratio * heat_capacity_ratio - 1.; }
     double excess_conductivity() const { return conductivity_ratio - 1.; }

@@ -50,6 +50,14 @@
 //   fluid's, doc/method.md), so the solver is MINRES on the fluid
 //   temperature (symmetric, definite or not), preconditioned by S_f^-1 (the
 //   fluid's own solve); no S_s^-1 anywhere.
+//   With `solid conduction = fluid gradient` (solid_conduction.h) the
+//   excess conduction leaves S_s and b_s: S_s = (rho_r c_pr - 1) M_s/dt,
+//   and the fluid operator gets the deficit theta (k_r - 1)/Pe G on T_f's
+//   own gradient over the particles, its explicit half -(1 - theta)
+//   (k_r - 1)/Pe G T_f^n (G at the particles' current place for both);
+//   lambda_T then carries the excess heat capacity (and the sources)
+//   only. The steady operator K_f + (k_r - 1) G stays positive definite for
+//   every k_r > 0.
 // - simple, (66)-(67): the fluid step with lambda_T^n, then T_s^{n+1} = T_f^{n+1}
 //   at the coupling points (D T_s = C^T T_f), then lambda_T^{n+1} from (64).
 //   Stable for small |rho_r c_pr - 1| only: the amplification factor of the
@@ -64,6 +72,7 @@
 #include <dlmfd/coupling/field_correction.h>
 #include <dlmfd/coupling/multiplier_constraint.h>
 #include <dlmfd/coupling/oscillation_monitor.h>
+#include <dlmfd/coupling/solid_conduction.h>
 #include <dlmfd/core/discretisation.h>
 #include <dlmfd/mesh/fluid_mesh.h>
 #include <dlmfd/particles/lagrangian_mesh.h>
@@ -111,7 +120,10 @@ namespace dlmfd
     std::vector<double> extrapolated_integral(const std::function<double(const Point<2> &, unsigned int)> &f) const;
     /// int_P T_s / |P| per particle (|P| the disk mesh's area).
     std::vector<double> mean_temperature() const;
-    /// int_dP n_y T_s = int_P dT_s/dy per particle, for (81).
+    /// int_dP n_y T_s = int_P dT_s/dy per particle, for (81); with `solid
+    /// conduction = fluid gradient` int_P dT_f/dy, the gradient the solid's
+    /// conduction is evaluated with (then k_d of (81) is the plate's k_e of
+    /// (83) at a steady state, as the solid mesh's own identity gives it).
     std::vector<double> boundary_flux_moment() const;
     /// The part of each wall's Nusselt number that the multiplier force of
     /// the last fluid step puts on the wall's Dirichlet nodes, where the
@@ -124,6 +136,11 @@ namespace dlmfd
     std::array<double, 4> multiplier_wall_nusselt_numbers() const;
     /// The disk mesh's area per particle.
     const std::vector<double> &areas() const { return area; }
+    /// The area the solid's conduction is integrated over, per particle: the
+    /// disk mesh's, or with `solid conduction = fluid gradient` the disks'
+    /// as G integrates them (the inscribed polygon of a polygon Q1 mesh has
+    /// 2.5 % less at 48 cells).
+    std::vector<double> conduction_areas() const { return conduction ? conduction->areas() : area; }
     /// Heat the particle gives to the fluid per unit time, in units of
     /// k_f (T_m - T_0): Pe (Q_s |P| - rho_r c_pr d/dt int_P T_s) over the last step.
     std::vector<double> heat_to_fluid() const;
@@ -157,7 +174,8 @@ namespace dlmfd
     void solve_coupled(double time);
     /// The coupled scheme in its primal form (CG on T_f, see above).
     void solve_coupled_primal(double time);
-    /// y = (S_f + C D^-1 S_s D^-1 C^T) x for x zero on the constrained fluid DoFs.
+    /// y = (S_f + C D^-1 S_s D^-1 C^T + theta (k_r - 1)/Pe G) x for x zero on
+    /// the constrained fluid DoFs (G only with `solid conduction = fluid gradient`).
     void apply_primal(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const;
     /// S p = (C^T S_f^-1 C + D S_s^-1 D) p: the Schur complement of (63)-(65).
     void apply_schur(const Vector<double> &p, Vector<double> &Sp, double time) const;
@@ -206,6 +224,13 @@ namespace dlmfd
 
     mutable TrilinosWrappers::MPI::Vector force, owned_scratch, ghosted_scratch, T_f, chi;
     std::unique_ptr<FieldCorrection>      fluid_mass_inverse; // M_L^-1 C w for apply_fluid_mass_schur()
+    // `solid conduction = fluid gradient`: the deficit operator G, int_P
+    // dT_f/dy per particle of the current level and of the step's new one
+    // (taken where G was, before the particles move on), and the deficit's
+    // heat on the wall rows over the last step
+    std::unique_ptr<SolidConduction>      conduction;
+    std::vector<double>                   conduction_moment, conduction_moment_new;
+    mutable TrilinosWrappers::MPI::Vector conduction_wall_heat;
     std::unique_ptr<FieldExchange>        homogeneous_exchange; // periodic copies and ghosts of a correction
   };
 } // namespace dlmfd
