@@ -22,11 +22,16 @@ if os.path.exists(dilute):
     ax_c.plot(k, [2 * (x - 1) / (x + 1) for x in k], "k-", lw=1, label="dilute limit 2(k_r - 1)/(k_r + 1)")
     def series(mesh):
         """The rows of a mesh: the FE coupled scheme (primal form for k_r < 1) and FD as they are, and
-        apart from them the FE rows of the simple scheme (k_r < 1)."""
+        apart from them the FE rows of the simple scheme (k_r < 1) and of the conduction on the fluid's
+        gradient (scheme "coupled primal, fluid gradient")."""
         simple = [r for r in rows if r["mesh"] == mesh and r.get("scheme") == "simple" and not mesh.endswith("-fd")]
-        return [r for r in rows if r["mesh"] == mesh and r not in simple], simple
+        fluid = [r for r in rows if r["mesh"] == mesh and r.get("scheme", "").endswith("fluid gradient")]
+        return [r for r in rows if r["mesh"] == mesh and r not in simple and r not in fluid], simple, fluid
     for mesh, marker in markers:
-        sel, simple = series(mesh)
+        sel, simple, fluid = series(mesh)
+        if fluid:
+            ax_c.plot([float(r["k_r"]) for r in fluid], [float(r["c"]) for r in fluid], marker, ms=4, mfc="none",
+                      color="C8", label="%s, conduction on the fluid gradient" % mesh)
         if sel:
             ax_c.plot([float(r["k_r"]) for r in sel], [float(r["c"]) for r in sel], marker, mfc="none",
                       label="%s (h = %s)" % (mesh, sel[0]["h"]))
@@ -38,8 +43,11 @@ if os.path.exists(dilute):
     ax_c.set_ylabel("c")
     ax_c.set_title("one particle in a 16d x 16d cell (phi = 0.00307)")
     for mesh, marker in markers:
-        sel, simple = series(mesh)
+        sel, simple, fluid = series(mesh)
         sel = [r for r in sel if r.get("error_k_e_minus_1_cell_percent")]
+        if fluid:
+            ax_ec.plot([float(r["k_r"]) for r in fluid], [float(r["error_k_e_minus_1_cell_percent"]) for r in fluid],
+                       marker + "--", color="C8", ms=4, mfc="none", label="%s, conduction on the fluid gradient" % mesh)
         if sel:
             ax_ec.plot([float(r["k_r"]) for r in sel], [float(r["error_k_e_minus_1_cell_percent"]) for r in sel],
                        marker + "-", mfc="none", label="%s (h = %s)" % (mesh, sel[0]["h"]))

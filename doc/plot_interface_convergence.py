@@ -53,8 +53,10 @@ panels = [("dilute k_r = 5 (error in c)", lambda c: c[0] == "dilute" and c[2] ==
           ("square array k_r = 5, phi = 0.50 (error in k_e)", lambda c: c[0] == "square" and c[2] == 5 and c[3] > 0.45, 1),
           ("square array k_r = 10, phi = 0.50 (error in k_e)", lambda c: c[0] == "square" and c[2] == 10 and c[3] > 0.45, 1),
           ("dilute k_r = 5, centre on a mid-line (error in c)", lambda c: c[1] == "midline", 2),
-          ("dilute k_r = 5, random offset (error in c)", lambda c: c[1] == "random", 2)]
-fig, axes = plt.subplots(3, 2, figsize=(9, 10), sharex=True)
+          ("dilute k_r = 5, random offset (error in c)", lambda c: c[1] == "random", 2),
+          ("dilute k_r = 0.1 (error in c)", lambda c: c[0] == "dilute" and c[2] == 0.1, 2),
+          ("square array k_r = 0.1, phi = 0.50 (error in k_e)", lambda c: c[0] == "square" and c[2] == 0.1 and c[3] > 0.45, 1)]
+fig, axes = plt.subplots(4, 2, figsize=(9, 13), sharex=True)
 elements = list(dict.fromkeys(r["element"] for r in rows))
 for ax, (title, chosen, measure) in zip(axes.flat, panels):
     for i, element in enumerate(elements):
