@@ -3,7 +3,10 @@
 // heat generated in the particle at Q_s = 1. The heat content
 // H(t) = int_Omega T_f + (rho_r c_pr - 1) int_P T_s must grow at Q_s |P|
 // (|P| the disk mesh's area):
-// - coupled (63)-(65): to 1e-6 relative, for both coupling rules;
+// - coupled (63)-(65): to 1e-6 relative, for both coupling rules, and in
+//   its primal form with the excess conduction on the fluid's gradient at
+//   k_r = 0.2 (`solid conduction = fluid gradient`: G's rows sum to zero
+//   through the periodic and wall constraints, so it moves heat, makes none);
 // - simple (66)-(67): the fluid takes lambda_T^n and the solid gives
 //   lambda_T^{n+1}, so H lags by exactly dt int_P (lambda_T^N - lambda_T^0);
 //   the test checks that identity (1e-9 relative) and bounds the drift
@@ -20,21 +23,28 @@ int main(int argc, char **argv)
   const MPI_Comm                           comm = MPI_COMM_WORLD;
   dlmfd_tests::Output                      out(comm);
 
-  for (const std::string scheme : {"coupled", "simple"})
-    for (const std::string rule : {"trapezoidal", "gauss"})
+  const std::vector<std::array<std::string, 3>> cases = {{"coupled", "trapezoidal", "5"},
+                                                          {"coupled", "gauss", "5"},
+                                                          {"simple", "trapezoidal", "5"},
+                                                          {"simple", "gauss", "5"},
+                                                          {"coupled primal", "gauss", "0.2"}};
+  for (const auto &[scheme, rule, kr] : cases)
       {
-        const Parameters p = dlmfd_tests::case_parameters(
+        const bool       primal = scheme == "coupled primal";
+        const Parameters p      = dlmfd_tests::case_parameters(
           std::string(SOURCE_DIR) + "/prm/energy_balance.prm",
-          {"particles/solid temperature scheme=" + scheme, "particles/solid multiplier quadrature=" + rule});
+          {"particles/solid temperature scheme=" + scheme, "particles/solid multiplier quadrature=" + rule,
+           "particles/conductivity ratio=" + kr,
+           std::string("particles/solid conduction=") + (primal ? "fluid gradient" : "solid mesh")});
 
         Simulation<2>    simulation(p, comm);
         const RunSummary s     = simulation.run();
         const auto      &solid = *simulation.particle_coupling()->solid_temperature();
         const double     generated = p.particles.solid_heat_source * solid.areas()[0] * s.time;
         const double     H         = s.last.at("heat_content");
-        out << scheme << ", " << rule << ": " << s.steps << " steps, |P| = " << dlmfd_tests::digits(solid.areas()[0], 6)
+        out << scheme << (primal ? " (fluid gradient, k_r = 0.2)" : "") << ", " << rule << ": " << s.steps << " steps, |P| = " << dlmfd_tests::digits(solid.areas()[0], 6)
             << " (pi a^2 = " << dlmfd_tests::digits(M_PI * 0.25, 6) << ")" << std::endl;
-        if (scheme == "coupled")
+        if (scheme != "simple")
           out << "  |H / (Q_s |P| t) - 1| < 1e-6: " << dlmfd_tests::yes_no(std::abs(H / generated - 1.) < 1e-6)
               << std::endl;
         else
