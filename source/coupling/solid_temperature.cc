@@ -687,10 +687,10 @@ namespace dlmfd
 
   std::vector<double> SolidTemperature::boundary_flux_moment() const
   {
+    if (conduction)
+      return conduction_moment; // int_P dT_f/dy, where the conduction is evaluated
     // int_dP n_y T_s = int_P dT_s/dy (divergence theorem on the disk mesh)
     std::vector<double>         result(disk.n_particles(), 0.);
-    if (conduction)
-      return conduction_moment;
     const QGauss<2>             quadrature(disk.gauss_points());
     FEValues<2, 2>              values(disk.mapping(), disk.fe(), quadrature, update_gradients | update_JxW_values);
     std::vector<Tensor<1, 2>>   gradient(quadrature.size());

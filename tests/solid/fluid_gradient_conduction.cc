@@ -10,6 +10,9 @@
 //   (83) equal to k_d of (81) to 1e-6 (both see the same gradient). The
 //   solid mesh's conduction at k_r = 0.2: c 8.6 % above the dilute limit
 //   (doc/verification.md section 9), checked as more than 5 % off;
+// - the same particle (k_r = 0.2) centred on the periodic boundary x = 0,
+//   a whole number of cells from x = 8, so that the mesh sees it alike:
+//   the deficit's cells wrap round the box, and k_e is the same to 1e-10;
 // - a particle touching the top plate (h = a/4, 100 steps, as
 //   plate_contact_heat_balance): the deficit's heat on the plate's
 //   Dirichlet rows is in k_e_contact, which balances the bottom plate to
@@ -53,10 +56,12 @@ int main(int argc, char **argv)
   dlmfd_tests::Output                      out(comm);
 
   const double phi = M_PI * 0.25 / 256.; // one particle of radius 1/2 in the 16 x 16 cell
+  double       k_e_centred = 0.;
   for (const double kr : {0.1, 0.2})
     {
       const RunSummary s = run(comm, {"particles/conductivity ratio=" + dlmfd_tests::digits(kr, 6),
                                       "particles/solid conduction=fluid gradient"});
+      k_e_centred        = s.last.at("k_e");
       const double cell  = square_array(phi, kr);
       const double error = (s.last.at("k_e") - cell) / (cell - 1);
       out << "k_r = " << kr << ", fluid gradient: k_e = " << dlmfd_tests::digits(s.last.at("k_e"), 6)
@@ -64,6 +69,12 @@ int main(int argc, char **argv)
           << ", |k_e - k_d| < 1e-6: " << dlmfd_tests::yes_no(std::abs(s.last.at("k_e") - s.last.at("k_d")) < 1e-6)
           << std::endl;
     }
+  {
+    const RunSummary s = run(comm, {"particles/particles=0, 8, 0.5", "particles/conductivity ratio=0.2",
+                                    "particles/solid conduction=fluid gradient"});
+    out << "k_r = 0.2, centred on the periodic boundary: k_e as at x = 8 to 1e-10: "
+        << dlmfd_tests::yes_no(std::abs(s.last.at("k_e") - k_e_centred) < 1e-10) << std::endl;
+  }
   {
     const RunSummary s     = run(comm, {"particles/conductivity ratio=0.2"});
     const double     limit = 2 * (0.2 - 1) / (0.2 + 1);

@@ -19,10 +19,9 @@
 // circle cuts by that rule on its quarters, halved again where the circle
 // still cuts them (down to h/32), keeping the Gauss points inside the disk.
 // The disk is the particle's exact circle, whatever the solid mesh: the
-// conduction sees the real particle. A quadrature of the particles on their
-// own (solid) mesh would straddle the fluid cells' edges, and it gave
-// errors of a few % in c at h = a/16 that did not fall with h
-// (doc/method.md).
+// conduction sees the real particle. Not the solid mesh's own quadrature
+// points: their cells straddle the fluid cells' edges, across which the
+// integrand jumps, so that rule does not converge (doc/method.md).
 //
 // The operator is rebuilt after every move from the particles' positions
 // (each rank the cells it owns): the step uses G at the particles' current
