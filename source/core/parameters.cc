@@ -467,10 +467,11 @@ namespace dlmfd
     prm.declare_entry("solid conduction", "solid mesh", Patterns::Selection("solid mesh|fluid gradient"),
                       "Where the solid's excess conduction (k_r - 1)/Pe of (64) is evaluated: solid mesh "
                       "(on T_s with the solid mesh's stiffness, the paper) or fluid gradient (with the "
-                      "fluid temperature's own gradient at quadrature points of the solid mesh, added "
-                      "to the fluid equation; the multiplier then carries the excess heat capacity "
-                      "only, and the steady operator stays positive definite for every k_r > 0, "
-                      "doc/method.md). fluid gradient needs solid temperature scheme = coupled primal.");
+                      "fluid temperature's own gradient, integrated on the fluid cells over the "
+                      "particles' disks and added to the fluid equation; the multiplier then carries "
+                      "the excess heat capacity only, and the steady operator stays positive definite "
+                      "for every k_r > 0: the form for k_r < 1, less accurate than the solid mesh for "
+                      "k_r > 1, doc/method.md). fluid gradient needs solid temperature scheme = coupled primal.");
     prm.declare_entry("solid multiplier preconditioner", "particle", Patterns::Selection("particle|jacobi"),
                       "Preconditioner of the coupled scheme's Uzawa CG on lambda_T: particle (the "
                       "Schur complement of the particles alone, the fictitious fluid inside them "

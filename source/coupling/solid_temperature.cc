@@ -86,13 +86,13 @@ namespace dlmfd
     if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::coupled_primal && !conduction &&
         parameters.particles.conductivity_ratio < 1. && Utilities::MPI::this_mpi_process(comm) == 0)
       std::cout << "dlmfd: warning: solid conduction = solid mesh with k_r = " << parameters.particles.conductivity_ratio
-                << " < 1 can make the coupled scheme's steady operator indefinite (the dilute c 8.6 % off at k_r = 0.2, "
-                   "h = a/8: doc/verification.md section 9); solid conduction = fluid gradient keeps it definite"
+                << " < 1 can make the coupled scheme's operator indefinite (doc/verification.md section 9); "
+                   "solid conduction = fluid gradient keeps it definite"
                 << std::endl;
     if (conduction && parameters.particles.conductivity_ratio > 1. && Utilities::MPI::this_mpi_process(comm) == 0)
       std::cout << "dlmfd: warning: solid conduction = fluid gradient with k_r = " << parameters.particles.conductivity_ratio
                 << " > 1 overestimates the particle's conduction (the fluid's Q1 field cannot bend inside the cells "
-                   "the particle cuts: k_e - 1 +3.9 % at k_r = 5, h = a/8); solid conduction = solid mesh is the "
+                   "the particle cuts: doc/verification.md section 9); solid conduction = solid mesh is the "
                    "more accurate there"
                 << std::endl;
     if (parameters.particles.solid_scheme == ParticleParameters::SolidTemperatureScheme::simple)
