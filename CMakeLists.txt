@@ -20,7 +20,16 @@ endif()
 # dim; 2 is the paper's case, 3 is a compile-time switch away.
 set(DLMFD_DIMENSION 2 CACHE STRING "Spatial dimension of the dlmfd executable")
 
-file(GLOB_RECURSE DLMFD_LIBRARY_SOURCES ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+file(GLOB_RECURSE DLMFD_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*/*.cc)
+
+# The method's own resolved near-contact resistance (bench/lubrication_calibration
+# writes data/resolved_lubrication.csv), compiled in: the soft-contact model's
+# lubrication correction subtracts it (particles/lubrication_correction.h).
+set(DLMFD_RESOLVED_LUBRICATION ${CMAKE_SOURCE_DIR}/data/resolved_lubrication.csv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DLMFD_RESOLVED_LUBRICATION})
+file(READ ${DLMFD_RESOLVED_LUBRICATION} DLMFD_RESOLVED_LUBRICATION_CSV)
+configure_file(${CMAKE_SOURCE_DIR}/source/particles/resolved_lubrication_table.h.in
+               ${CMAKE_BINARY_DIR}/generated/dlmfd/particles/resolved_lubrication_table.h @ONLY)
 
 # SuiteSparse's KLU (Debian libsuitesparse-dev, which deal.II itself needs
 # for UMFPACK) factorises the rank-local blocks of the multiplier Schur
@@ -45,7 +54,7 @@ foreach(_build ${DLMFD_BUILD_TYPES})
   set(_lib dlmfd_lib_${_b})
   add_library(${_lib} SHARED ${DLMFD_LIBRARY_SOURCES})
   target_include_directories(${_lib} PUBLIC ${CMAKE_SOURCE_DIR}/include)
-  target_include_directories(${_lib} PRIVATE ${KLU_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR})
+  target_include_directories(${_lib} PRIVATE ${KLU_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${_lib} ${KLU_LIBRARY} ${FFTW3_LIBRARY})
   target_compile_definitions(${_lib} PUBLIC DLMFD_DIMENSION=${DLMFD_DIMENSION})
   deal_ii_setup_target(${_lib} ${_build})

@@ -495,9 +495,14 @@ namespace dlmfd
     prm.declare_entry("uzawa max iterations", "200", Patterns::Integer(1),
                       "An Uzawa iteration that needs more stops the run with an error.");
     prm.enter_subsection("collisions");
-    prm.declare_entry("collision model", "lubrication", Patterns::Selection("lubrication|repulsive force|none"),
-                      "Short-range forces between free particles and with the walls (Section 3.3): "
-                      "lubrication = the unresolved lubrication force (73) of 2D cylinders, cut off at "
+    prm.declare_entry("collision model", "lubrication",
+                      Patterns::Selection("soft contact|lubrication|repulsive force|none"),
+                      "Short-range forces between free particles and with the walls: soft contact = a "
+                      "spring-dashpot contact with Coulomb friction (restitution coefficient, contact "
+                      "duration, friction coefficient) sub-stepped inside the fluid step, plus the "
+                      "lubrication the mesh misses (the thin-gap resistance minus the resolved one measured "
+                      "for this h/a), frozen below the roughness gap; "
+                      "lubrication = the paper's (Section 3.3) unresolved lubrication force (73) of 2D cylinders, cut off at "
                       "r_0, plus the short-range repulsive force F^sP; repulsive force = the artificial "
                       "force of Glowinski et al. (2001); none = an overlap stops the run. Solved "
                       "implicitly after the multiplier step, (72).");
@@ -520,6 +525,28 @@ namespace dlmfd
     prm.declare_entry("overlap limit", "0.05", Patterns::Double(0., 1.),
                       "An overlap of two particles (or a particle and a wall) beyond this (in radii) "
                       "stops the run.");
+    prm.declare_entry("restitution coefficient", "0.97", Patterns::Double(0., 1.),
+                      "soft contact: e_dry, the ratio of the separation and approach speeds of a collision "
+                      "without fluid (glass: 0.97). With the contact duration it sets the normal spring "
+                      "and dashpot: k_n = m_e (pi^2 + ln^2 e)/T_c^2, eta_n = -2 m_e ln(e)/T_c.");
+    prm.declare_entry("contact duration", "10", Patterns::Double(1.),
+                      "soft contact: T_c, the duration of a dry collision, in fluid time steps. Shorter is "
+                      "stiffer (smaller overlaps: about T_c |V|/pi for the impact speed V).");
+    prm.declare_entry("friction coefficient", "0.15", Patterns::Double(0.),
+                      "soft contact: mu_c of Coulomb's law |F_t| <= mu_c |F_n| (glass on glass: 0.1 to "
+                      "0.2); 0: frictionless.");
+    prm.declare_entry("sub-steps per contact", "40", Patterns::Integer(8),
+                      "soft contact: the particle equations are integrated with this many sub-steps per "
+                      "contact duration (the restitution coefficient is kept to 0.2 % at 40).");
+    prm.declare_entry("lubrication activation gap", "2", Patterns::Double(0.),
+                      "soft contact: the gap (in fluid cells h) below which the lubrication correction "
+                      "acts; it is continuous there (0). 0: no lubrication correction.");
+    prm.declare_entry("roughness gap", "5e-3", Patterns::Double(1e-8, 1.),
+                      "soft contact: epsilon_r, in radii: below this gap (and in contact) the lubrication "
+                      "correction keeps its value at epsilon_r (the surface roughness).");
+    prm.declare_entry("contact overlap limit", "0.1", Patterns::Double(0., 1.),
+                      "soft contact: an overlap beyond this (in radii) stops the run (shorten the contact "
+                      "duration for stiffer contacts).");
     prm.leave_subsection();
     prm.enter_subsection("random suspension");
     prm.declare_entry("number of particles", "0", Patterns::Integer(0),
@@ -636,7 +663,8 @@ namespace dlmfd
     prm.enter_subsection("collisions");
     {
       const std::string m = prm.get("collision model");
-      collisions.model    = m == "lubrication"     ? CollisionParameters::Model::lubrication :
+      collisions.model    = m == "soft contact"    ? CollisionParameters::Model::soft_contact :
+                            m == "lubrication"     ? CollisionParameters::Model::lubrication :
                             m == "repulsive force" ? CollisionParameters::Model::repulsive_force :
                                                      CollisionParameters::Model::none;
     }
@@ -647,6 +675,13 @@ namespace dlmfd
     collisions.glowinski_stiffness   = prm.get_double("artificial force stiffness");
     collisions.overlap_gap           = prm.get_double("overlap gap");
     collisions.overlap_limit         = prm.get_double("overlap limit");
+    collisions.restitution_coefficient = prm.get_double("restitution coefficient");
+    collisions.contact_duration        = prm.get_double("contact duration");
+    collisions.friction_coefficient    = prm.get_double("friction coefficient");
+    collisions.substeps_per_contact    = prm.get_integer("sub-steps per contact");
+    collisions.lubrication_activation  = prm.get_double("lubrication activation gap");
+    collisions.roughness_gap           = prm.get_double("roughness gap");
+    collisions.contact_overlap_limit   = prm.get_double("contact overlap limit");
     prm.leave_subsection();
     prm.enter_subsection("random suspension");
     random.number        = prm.get_integer("number of particles");

@@ -167,7 +167,7 @@ namespace dlmfd
     motion.set_velocities(bodies.velocity, dt);
     // (72): U^{n+1} from U* with the lubrication and repulsive forces
     const ProfileScope scope("particles: collision sub-step (72)");
-    collisions.step(state, motion.old_velocities(), dt);
+    collisions.step(state, motion.old_velocities(), motion.old_angular_velocities(), dt);
   }
 
   void ParticleCoupling::move_particles(const double dt, const double time)
@@ -176,7 +176,11 @@ namespace dlmfd
       return;
     {
       const ProfileScope scope("particles: move, overlap check");
-      motion.move(dt, time);
+      // free particles move as the collision sub-steps integrated them (soft contact), else by (52)
+      if (free_motion())
+        motion.move(dt, time, collisions.displacement(), collisions.rotation());
+      else
+        motion.move(dt, time);
       collisions.check_overlap(state, time, free_motion());
     }
     update_positions();
@@ -243,6 +247,7 @@ namespace dlmfd
   void ParticleCoupling::save(StateWriter &out) const
   {
     motion.save(out);
+    collisions.save(out);
     rigid->save(out);
     if (thermal)
       thermal->save(out);
@@ -257,6 +262,7 @@ namespace dlmfd
   void ParticleCoupling::load(StateReader &in)
   {
     motion.load(in);
+    collisions.load(in);
     rigid->load(in);
     if (thermal)
       thermal->load(in);

@@ -1,5 +1,6 @@
 #include <dlmfd/core/input_error.h>
 #include <dlmfd/particles/collision_model.h>
+#include <dlmfd/particles/soft_contact.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparse_direct.h>
@@ -65,47 +66,69 @@ namespace dlmfd
     for (unsigned int s = 0; s < n_sides; ++s)
       if (p.boundary.sides[s].velocity == SideCondition::Velocity::moving_wall)
         wall_velocity[s] = p.boundary.sides[s].wall_velocity;
+    if (parameters.model == CollisionParameters::Model::soft_contact)
+      soft = std::make_unique<SoftContact>(p, h);
+  }
+
+  CollisionModel::~CollisionModel() = default;
+
+  const std::vector<Tensor<1, 2>> *CollisionModel::displacement() const
+  {
+    return soft ? &soft->displacement() : nullptr;
+  }
+
+  const std::vector<double> *CollisionModel::rotation() const { return soft ? &soft->rotation() : nullptr; }
+
+  void CollisionModel::save(StateWriter &out) const
+  {
+    if (soft)
+      soft->save(out);
+  }
+
+  void CollisionModel::load(StateReader &in)
+  {
+    if (soft)
+      soft->load(in);
+  }
+
+  FullMatrix<double> CollisionModel::thin_gap_resistance(const double l_p, const double l_q, const Tensor<1, 2> &n,
+                                                         const double c_n, const double c_s)
+  {
+    const bool         wall = !std::isfinite(l_p);
+    const unsigned int m    = wall ? 3 : 6, first = wall ? 3 : 0;
+    FullMatrix<double> R(m, m);
+    for (unsigned int j = 0; j < m; ++j)
+      {
+        std::array<double, 6> V{};
+        V[first + j] = 1.;
+        const auto F = lubrication_force(l_p, l_q, n, c_n, c_s, V);
+        for (unsigned int i = 0; i < m; ++i)
+          R(i, j) = -F[first + i];
+      }
+    return R;
   }
 
   FullMatrix<double> CollisionModel::pair_resistance(const double a_p, const double a_q, const Tensor<1, 2> &n,
                                                      const double gap, const double r_0, const double mu)
   {
-    FullMatrix<double> R(6, 6);
     if (!(gap < r_0))
-      return R;
+      return FullMatrix<double>(6, 6);
     const double Rr  = a_p * a_q / (a_p + a_q);
     const double c_n = squeeze(Rr, gap, mu) - squeeze(Rr, r_0, mu);
     const double c_s = shear(Rr, gap, mu) - shear(Rr, r_0, mu);
     // the contact point divides the centre distance a_p + a_q + gap as the radii
     const double stretch = 1. + gap / (a_p + a_q);
-    for (unsigned int j = 0; j < 6; ++j)
-      {
-        std::array<double, 6> V{};
-        V[j]         = 1.;
-        const auto F = lubrication_force(stretch * a_p, stretch * a_q, n, c_n, c_s, V);
-        for (unsigned int i = 0; i < 6; ++i)
-          R(i, j) = -F[i];
-      }
-    return R;
+    return thin_gap_resistance(stretch * a_p, stretch * a_q, n, c_n, c_s);
   }
 
   FullMatrix<double> CollisionModel::wall_resistance(const double a, const Tensor<1, 2> &n, const double gap,
                                                      const double r_0, const double mu)
   {
-    FullMatrix<double> R(3, 3);
     if (!(gap < r_0))
-      return R;
+      return FullMatrix<double>(3, 3);
     const double c_n = squeeze(a, gap, mu) - squeeze(a, r_0, mu);
     const double c_s = shear(a, gap, mu) - shear(a, r_0, mu);
-    for (unsigned int j = 0; j < 3; ++j)
-      {
-        std::array<double, 6> V{};
-        V[3 + j]     = 1.;
-        const auto F = lubrication_force(std::numeric_limits<double>::infinity(), a, n, c_n, c_s, V);
-        for (unsigned int i = 0; i < 3; ++i)
-          R(i, j) = -F[3 + i];
-      }
-    return R;
+    return thin_gap_resistance(std::numeric_limits<double>::infinity(), a, n, c_n, c_s);
   }
 
   std::pair<double, double> CollisionModel::repulsive_force(const double gap, const double a, const double F_0,
@@ -274,6 +297,12 @@ namespace dlmfd
     n_contacts = 0;
     if (!enabled() || N == 0)
       return;
+    if (soft)
+      {
+        soft->evaluate(particles, force);
+        n_contacts = soft->last_contacts();
+        return;
+      }
     std::vector<Tensor<1, 2>> velocity;
     for (const auto &P : particles)
       velocity.push_back(P.velocity);
@@ -294,13 +323,19 @@ namespace dlmfd
   }
 
   void CollisionModel::step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
-                            const double dt)
+                            const std::vector<double> &old_angular_velocity, const double dt)
   {
     const unsigned int N = particles.size();
     force.assign(N, {{0., 0., 0.}});
     n_contacts = 0;
     if (!enabled() || N == 0)
       return;
+    if (soft)
+      {
+        soft->step(particles, old_velocity, old_angular_velocity, dt, force);
+        n_contacts = soft->last_contacts();
+        return;
+      }
     const auto terms = contact_terms(particles, old_velocity, dt);
     n_contacts       = terms.size();
     if (terms.empty())
@@ -355,7 +390,11 @@ namespace dlmfd
   void CollisionModel::check_overlap(const std::vector<Particle> &particles, const double time, const bool forces_act)
   {
     const bool   acting = enabled() && forces_act;
-    const double limit  = acting ? parameters.overlap_limit : 0.;
+    const double limit  = !acting ? 0. : soft ? parameters.contact_overlap_limit : parameters.overlap_limit;
+    // the remedy that works: a stiffer contact, or a collision model that resolves contacts
+    const char *why = !acting    ? (enabled() ? "the collision forces act on free particles only" : "collision model = none") :
+                      soft       ? "beyond the contact overlap limit: a shorter contact duration makes the contact stiffer" :
+                                   "beyond the overlap limit: collision model = soft contact resolves such contacts";
     neighbours.update(particles, 0.);
     for (const auto &pair : neighbours.pairs())
       {
@@ -368,9 +407,7 @@ namespace dlmfd
                           "radii %.6g; %s)",
                           pair.p, pair.q, -pair.gap / a, time, pair.separation.norm(),
                           particles[pair.p].radius + particles[pair.q].radius,
-                          acting ? "beyond the overlap limit: reduce the time step" :
-                                   enabled() ? "the collision forces act on free particles only" :
-                                               "collision model = none");
+                          why);
             throw RunError(m);
           }
       }
@@ -388,9 +425,7 @@ namespace dlmfd
                               "(%.6g, %.6g), radius %.3g; %s)",
                               p, side_name(s), (P.radius - distance) / P.radius, time, P.center[0], P.center[1],
                               P.radius,
-                              acting ? "beyond the overlap limit: reduce the time step" :
-                                       enabled() ? "the collision forces act on free particles only" :
-                                                   "collision model = none");
+                              why);
                 throw RunError(m);
               }
           }

@@ -82,7 +82,8 @@ namespace dlmfd
       }
   }
 
-  void ParticleMotion::move(const double dt, const double time)
+  void ParticleMotion::move(const double dt, const double time, const std::vector<Tensor<1, 2>> *displacement,
+                            const std::vector<double> *rotation)
   {
     if (parameters.particles.motion == ParticleParameters::Motion::fixed)
       return;
@@ -92,18 +93,18 @@ namespace dlmfd
         auto              &P    = state[p];
         const Tensor<1, 2> U    = free() ? 0.5 * (old_velocity[p] + P.velocity) : P.velocity;
         const double       w    = free() ? 0.5 * (old_angular_velocity[p] + P.angular_velocity) : P.angular_velocity;
-        const Tensor<1, 2> step = dt * U;
+        const Tensor<1, 2> step = displacement ? (*displacement)[p] : Tensor<1, 2>(dt * U);
         if (step.norm() > h)
           {
             char m[320];
             std::snprintf(m, sizeof(m),
                           "particle %u moved %.3g > one cell (h = %.3g) in one time step at t = %.6g "
                           "(|U| = %.3g): reduce the time step",
-                          p, step.norm(), h, time, U.norm());
+                          p, step.norm(), h, time, step.norm() / dt);
             throw RunError(m);
           }
         P.center += step;
-        P.orientation += dt * w;
+        P.orientation += rotation ? (*rotation)[p] : dt * w;
         if (geometry.periodic_in_x)
           P.center[0] -= geometry.length * std::floor(P.center[0] / geometry.length);
         if (geometry.periodic_in_y)

@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(unit_tests main.cc test_parameters.cc test_csv_table.cc test_oscillation_monitor.cc test_collocation_elements.cc
                test_lagrangian_mesh.cc test_collisions.cc test_checkpoint.cc test_profile.cc test_brownian.cc
-               test_fast_diagonalisation.cc)
+               test_fast_diagonalisation.cc test_soft_contact.cc)
 target_link_libraries(unit_tests ${DLMFD_LIB} GTest::gtest)
 deal_ii_setup_target(unit_tests ${DLMFD_BUILD_TYPE_FOR_EXE})
 gtest_discover_tests(unit_tests TEST_PREFIX "unit." WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

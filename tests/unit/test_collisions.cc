@@ -189,7 +189,7 @@ TEST(CollisionStep, ConservesMomentumAcrossThePeriodicBoundaryAndSlowsTheApproac
   };
   const double mx = momentum(0), my = momentum(1);
   const double closing_before = particles[1].velocity[0] - particles[0].velocity[0];
-  model.step(particles, old_velocity, 1e-3);
+  model.step(particles, old_velocity, std::vector<double>{0.3, -1., 0.}, 1e-3);
   EXPECT_EQ(model.last_contacts(), 1u);
   // to the round-off of the direct solve (the resistance is 1e3 times the mass per dt)
   EXPECT_NEAR(momentum(0), mx, 1e-9);

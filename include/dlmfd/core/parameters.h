@@ -213,6 +213,7 @@ namespace dlmfd
   {
     enum class Model
     {
+      soft_contact,    // spring-dashpot contact with Coulomb friction + the calibrated lubrication correction
       lubrication,     // F^sH (73) with the 2D cylinder forms + the repulsive F^sP of the ASD code
       repulsive_force, // Glowinski et al. (2001): an artificial repulsive force
       none             // overlap stops the run
@@ -225,6 +226,14 @@ namespace dlmfd
     double glowinski_stiffness   = 1e-6; // epsilon_p (particle pairs; walls epsilon_p / 2)
     double overlap_gap           = 1e-8; // the gap the forces use for overlapping surfaces, in radii
     double overlap_limit         = 0.05; // an overlap beyond this (in radii) stops the run
+    // soft contact (particles/contact_law.h, particles/lubrication_correction.h)
+    double       restitution_coefficient = 0.97; // e_dry of a collision without fluid
+    double       contact_duration        = 10.;  // T_c, in fluid time steps
+    double       friction_coefficient    = 0.15; // mu_c of Coulomb's law
+    unsigned int substeps_per_contact    = 40;   // sub-steps of the particle equations over T_c
+    double       lubrication_activation  = 2.;   // the gap below which the correction acts, in fluid cells h
+    double       roughness_gap           = 5e-3; // epsilon_r: the correction is frozen below it, in radii
+    double       contact_overlap_limit   = 0.1;  // soft contact: an overlap beyond this (in radii) stops the run
   };
 
   /// A random configuration of non-overlapping particles, drawn at the start

@@ -31,28 +31,43 @@
 #pragma once
 
 #include <dlmfd/core/parameters.h>
+#include <dlmfd/core/state_archive.h>
 #include <dlmfd/particles/neighbour_list.h>
 #include <dlmfd/particles/particle.h>
 
 #include <deal.II/lac/full_matrix.h>
 
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
 namespace dlmfd
 {
+  class SoftContact;
+
   class CollisionModel
   {
   public:
     /// @p h: the fluid cell size (the unit of the cut-offs).
     CollisionModel(const Parameters &parameters, double h);
+    ~CollisionModel();
 
     bool enabled() const { return parameters.model != CollisionParameters::Model::none; }
 
-    /// (72): the particles' velocities U* become U^{n+1}. @p old_velocity:
-    /// U^n (the repulsive forces' linearisation).
-    void step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity, double dt);
+    /// (72): the particles' velocities U* become U^{n+1}. @p old_velocity,
+    /// @p old_angular_velocity: U^n (the repulsive forces' linearisation;
+    /// the start of the soft contact's sub-steps).
+    void step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+              const std::vector<double> &old_angular_velocity, double dt);
+    /// collision model = soft contact: the move of the last step (X^{n+1} -
+    /// X^n and the turn) as its sub-steps integrated it; else nullptr (the
+    /// move of (52)).
+    const std::vector<Tensor<1, 2>> *displacement() const;
+    const std::vector<double>       *rotation() const;
+    /// The contact memory (the tangential springs of soft contact) in the checkpoint.
+    void save(StateWriter &out) const;
+    void load(StateReader &in);
     /// The forces F^s at the particles' current positions and velocities,
     /// without changing them (into last_force(): particles that do not
     /// move freely, whose velocities are given).
@@ -81,6 +96,12 @@ namespace dlmfd
     /// The same for a cylinder next to a plane wall, n the unit normal from
     /// the wall to the centre: F = -R (V - V_wall), V_wall = (wall velocity, 0) (3 x 3).
     static FullMatrix<double> wall_resistance(double a, const Tensor<1, 2> &n, double gap, double r_0, double mu);
+    /// The thin-gap resistance with the squeeze and shear coefficients
+    /// @p c_n, @p c_s in the frame of the contact point (doc/method.md),
+    /// @p l_p, @p l_q the moment arms from the centres to it: 6 x 6 for a
+    /// pair; 3 x 3 for a body next to a wall (@p l_p = infinity, @p l_q = a).
+    static FullMatrix<double> thin_gap_resistance(double l_p, double l_q, const Tensor<1, 2> &n, double c_n,
+                                                  double c_s);
     /// F^sP(gap) and dF^sP/dgap, e = gap/a, tau = 1/range.
     static std::pair<double, double> repulsive_force(double gap, double a, double F_0, double range);
     /// Glowinski's force (rho - gap)^2/epsilon below rho, and its derivative.
@@ -118,6 +139,7 @@ namespace dlmfd
     std::array<Tensor<1, 2>, n_sides>  wall_velocity;
     double                             mu, h, density_ratio;
     NeighbourList                      neighbours;
+    std::unique_ptr<SoftContact>       soft; // collision model = soft contact
     std::vector<std::array<double, 3>> force;
     unsigned int                       n_contacts = 0;
   };

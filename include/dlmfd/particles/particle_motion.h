@@ -54,14 +54,17 @@ namespace dlmfd
     /// recorded (F^H sees U*, before the short-range forces).
     void set_velocities(const Vector<double> &V, double dt);
 
-    /// Moves every particle (free: the trapezoidal rule of (52); prescribed:
-    /// its given velocity), wrapping it into a periodic box. Throws
-    /// RunError if one moved more than a cell in a step.
-    void move(double dt, double time);
+    /// Moves every particle (free: the trapezoidal rule of (52), or the
+    /// @p displacement and @p rotation of the step where the collision
+    /// sub-steps give them; prescribed: its given velocity), wrapping it into
+    /// a periodic box. Throws RunError if one moved more than a cell in a step.
+    void move(double dt, double time, const std::vector<Tensor<1, 2>> *displacement = nullptr,
+              const std::vector<double> *rotation = nullptr);
     /// Moves every particle up by @p distance (the channel shift of Section 4.2).
     void shift_up(double distance);
 
     const std::vector<Tensor<1, 2>> &old_velocities() const { return old_velocity; }
+    const std::vector<double>       &old_angular_velocities() const { return old_angular_velocity; }
     const Tensor<1, 2>              &acceleration(unsigned int p) const { return linear_acceleration[p]; }
     double angular_acceleration(unsigned int p) const { return rotational_acceleration[p]; }
 

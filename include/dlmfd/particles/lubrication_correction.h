@@ -1,0 +1,95 @@
+// The lubrication the mesh misses, for the soft-contact model: the thin-gap
+// resistance minus the resolved one, both measured from the activation gap
+// g_a down,
+//
+//   c(g) = [S(g) - S(g_a)] - [C(g) - C(g_a)]   for g < g_a, 0 beyond,
+//
+// with g frozen at the roughness gap epsilon_r below it (and in contact).
+// S are the 2D thin-gap (Reynolds) forms of two cylinders or a cylinder and
+// a wall (../shared/reference/lubrication_2d.md: squeeze 3 sqrt(2) pi mu
+// (R/g)^{3/2}, shear pi mu sqrt(2R/g), R the reduced radius); C is the
+// resistance the DLM/FD method itself resolves at this a/h, measured by
+// bench/lubrication_calibration in prescribed-motion Stokes runs and
+// compiled in (data/resolved_lubrication.csv). Why differences from g_a:
+// the resolved force carries the far field (which depends on the box and is
+// resolved) and the near field down to a few cells; what it misses below g_a
+// is the change of the near field, which the thin-gap forms describe
+// independently of the box. The correction is 0 at g_a (continuous) and
+// bounded (it takes its value at epsilon_r below it), so no pair can lock
+// and the contact model takes over at g = 0.
+//
+// The two coefficients enter the contact-point form of the thin-gap
+// resistance (collision_model.cc): c_n multiplies the closing speed, c_s the
+// surface velocities. The pair's shear is calibrated on the wall's sliding
+// at the same reduced radius (the gap region, of width sqrt(2 R g), is what
+// the mesh resolves or not).
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace dlmfd
+{
+  /// The resolved resistance F / (mu V) of the calibration runs against
+  /// gap / h, for several a / h, per geometry (pair_normal, wall_normal,
+  /// wall_tangential).
+  class ResolvedResistance
+  {
+  public:
+    /// The compiled-in table (data/resolved_lubrication.csv).
+    ResolvedResistance();
+    /// A table in the CSV form geometry,a_over_h,gap_over_h,resistance.
+    explicit ResolvedResistance(const std::string &csv);
+
+    /// The resolved F / (mu V) of @p geometry for a cylinder of @p a_over_h
+    /// cells at the gap @p gap_over_h: linear in the gap, linear in a/h
+    /// between the two tabulated radii around it. Throws InputError outside
+    /// the table's range.
+    double operator()(const std::string &geometry, double a_over_h, double gap_over_h) const;
+    /// The smallest and largest tabulated radius (in cells), and the largest gap (in cells).
+    double smallest_radius() const;
+    double largest_radius() const;
+    double largest_gap() const;
+
+  private:
+    using Curve = std::vector<std::pair<double, double>>; // (gap/h, F/(mu V)), by gap
+    std::map<std::string, std::map<double, Curve>> curves;
+  };
+
+  class LubricationCorrection
+  {
+  public:
+    /// @p h the fluid cell size, @p mu the viscosity 1/Re.
+    LubricationCorrection(const CollisionParameters &parameters, double h, double mu,
+                          const ResolvedResistance &resolved = ResolvedResistance());
+
+    struct Coefficients
+    {
+      double squeeze = 0.; // c_n
+      double shear   = 0.; // c_s
+    };
+    /// Two cylinders of radii @p a_p, @p a_q at the gap @p gap.
+    Coefficients pair(double a_p, double a_q, double gap) const;
+    /// A cylinder of radius @p a at the gap @p gap from a wall.
+    Coefficients wall(double a, double gap) const;
+    /// g_a: the correction acts below it.
+    double activation_gap() const { return g_a; }
+
+    /// The thin-gap forms S (the reference's), per unit mu.
+    static double squeeze_form(double R, double gap);
+    static double shear_form(double R, double gap);
+
+  private:
+    /// c(g) of one geometry: R the reduced radius, a_eq the radius of the
+    /// calibration run with the same reduced radius, a_small the radius
+    /// epsilon_r is measured in.
+    Coefficients correction(double R, double gap, const std::string &normal, double a_eq,
+                            double a_small) const;
+
+    ResolvedResistance resolved;
+    double             h, mu, g_a, epsilon_r;
+  };
+} // namespace dlmfd

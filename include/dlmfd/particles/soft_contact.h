@@ -1,0 +1,104 @@
+// collision model = soft contact: the particle sub-step of the fluid step,
+// integrated with n_s = ceil(sub-steps per contact / contact duration)
+// sub-steps of dt_s = dt/n_s, so that a contact of T_c = contact duration x
+// dt is resolved by the sub-steps per contact whatever dt is:
+//
+//   M (U_{k+1} - U_k)/dt_s = M a_h + F_c(X_{k+1/2}, U_k) - R_l(X_{k+1/2}) U_{k+1},
+//   X_{k+1/2} = X_k + dt_s/2 U_k,  X_{k+1} = X_{k+1/2} + dt_s/2 U_{k+1},
+//
+// from U_0 = U^n, X_0 = X^n (the orientation alike). a_h = (U* - U^n)/dt is
+// the acceleration the fluid step gave the particle (gravity, buoyancy,
+// hydrodynamic force, (52)), held over the step; F_c the soft contact
+// (contact_law.h) between overlapping surfaces, explicit at the mid-point
+// (Stoermer-Verlet: the spring's energy is kept to second order); R_l the
+// lubrication correction (lubrication_correction.h), implicit, so that its
+// stiffness does not limit dt_s. Without forces the sub-steps give U* and
+// X^n + dt (U^n + U*)/2, the move of (52), to round-off. Each pair force acts
+// on both bodies with opposite signs at the contact point, on the line of
+// centres at moment arms that add up to the centre distance: momentum and
+// angular momentum are conserved. The tangential springs are the contacts'
+// memory between steps (and in the checkpoint).
+#pragma once
+
+#include <dlmfd/core/parameters.h>
+#include <dlmfd/core/state_archive.h>
+#include <dlmfd/particles/contact_law.h>
+#include <dlmfd/particles/lubrication_correction.h>
+#include <dlmfd/particles/neighbour_list.h>
+#include <dlmfd/particles/particle.h>
+
+#include <array>
+#include <map>
+#include <vector>
+
+namespace dlmfd
+{
+  /// The plane walls of the box (its sides that are not periodic).
+  struct BoxWalls
+  {
+    explicit BoxWalls(const Parameters &parameters);
+    /// The distance of @p x to the wall @p side.
+    double distance(const Point<2> &x, unsigned int side) const;
+    /// The unit normal of @p side into the box.
+    static Tensor<1, 2> normal(unsigned int side);
+
+    GeometryParameters                geometry;
+    std::vector<unsigned int>         sides;
+    std::array<Tensor<1, 2>, n_sides> velocity; // of a moving wall, else 0
+  };
+
+  class SoftContact
+  {
+  public:
+    SoftContact(const Parameters &parameters, double h);
+
+    /// The sub-steps of one fluid step of @p dt: U* (the particles'
+    /// velocities) becomes U^{n+1}, and displacement()/rotation() the move
+    /// over the step. @p old_velocity, @p old_angular_velocity: U^n.
+    /// @p force: M (U^{n+1} - U*)/dt per particle (F_x, F_y, torque).
+    void step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+              const std::vector<double> &old_angular_velocity, double dt, std::vector<std::array<double, 3>> &force);
+    /// The forces at the current positions and velocities (particles whose
+    /// motion is given): the lubrication correction and the normal contact.
+    void evaluate(const std::vector<Particle> &particles, std::vector<std::array<double, 3>> &force);
+
+    /// The move of the last step, X^{n+1} - X^n and theta^{n+1} - theta^n.
+    const std::vector<Tensor<1, 2>> &displacement() const { return moved; }
+    const std::vector<double>       &rotation() const { return turned; }
+    unsigned int                     last_contacts() const { return n_contacts; }
+    unsigned int                     substeps(double dt) const;
+
+    void save(StateWriter &out) const;
+    void load(StateReader &in);
+
+  private:
+    /// A pair (q < N) or a particle and a wall (q = wall_key + side).
+    using Key = std::pair<unsigned int, unsigned int>;
+    static constexpr unsigned int wall_key = 1u << 30;
+    struct Candidate
+    {
+      Key          key;
+      Tensor<1, 2> separation; // X_q - X_p at X^n (pairs: the shortest way round); walls: distance x normal
+    };
+    std::vector<Candidate> candidates(const std::vector<Particle> &particles, double reach);
+
+    /// A body of the sub-step: its inertia and its velocity of the sub-step.
+    struct Body
+    {
+      double       mass, inertia, radius;
+      Tensor<1, 2> U;
+      double       omega;
+    };
+
+    CollisionParameters      parameters;
+    BoxWalls                 walls;
+    double                   h, mu, density_ratio, time_step;
+    ContactLaw<2>            law;
+    LubricationCorrection    lubrication;
+    NeighbourList            neighbours;
+    std::map<Key, Tensor<1, 2>> springs;
+    std::vector<Tensor<1, 2>> moved;
+    std::vector<double>       turned;
+    unsigned int              n_contacts = 0;
+  };
+} // namespace dlmfd

@@ -1,0 +1,169 @@
+#include <dlmfd/core/input_error.h>
+#include <dlmfd/particles/lubrication_correction.h>
+#include <dlmfd/particles/resolved_lubrication_table.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace dlmfd
+{
+  ResolvedResistance::ResolvedResistance()
+    : ResolvedResistance(resolved_lubrication_csv)
+  {}
+
+  ResolvedResistance::ResolvedResistance(const std::string &csv)
+  {
+    std::istringstream in(csv);
+    std::string        line;
+    std::getline(in, line); // the header
+    while (std::getline(in, line))
+      {
+        if (line.empty())
+          continue;
+        std::istringstream row(line);
+        std::string        geometry, a, gap, value;
+        std::getline(row, geometry, ',');
+        std::getline(row, a, ',');
+        std::getline(row, gap, ',');
+        std::getline(row, value, ',');
+        curves[geometry][std::stod(a)].emplace_back(std::stod(gap), std::stod(value));
+      }
+    for (auto &[geometry, by_radius] : curves)
+      for (auto &[a, curve] : by_radius)
+        std::sort(curve.begin(), curve.end());
+    AssertThrow(!curves.empty(), ExcMessage("the resolved lubrication table is empty"));
+  }
+
+  double ResolvedResistance::smallest_radius() const
+  {
+    double m = 1e300;
+    for (const auto &[g, by_radius] : curves)
+      m = std::min(m, by_radius.begin()->first);
+    return m;
+  }
+
+  double ResolvedResistance::largest_radius() const
+  {
+    double m = 0.;
+    for (const auto &[g, by_radius] : curves)
+      m = std::max(m, by_radius.rbegin()->first);
+    return m;
+  }
+
+  double ResolvedResistance::largest_gap() const
+  {
+    double m = 1e300;
+    for (const auto &[g, by_radius] : curves)
+      for (const auto &[a, curve] : by_radius)
+        m = std::min(m, curve.back().first);
+    return m;
+  }
+
+  namespace
+  {
+    /// Linear in the gap; below the smallest tabulated gap the resolved
+    /// resistance is taken as flat (the mesh sees no thinner gap).
+    double interpolate(const std::vector<std::pair<double, double>> &curve, const double gap)
+    {
+      if (gap <= curve.front().first)
+        return curve.front().second;
+      const auto next = std::lower_bound(curve.begin(), curve.end(), std::make_pair(gap, -1e300));
+      if (next == curve.end())
+        return curve.back().second;
+      const auto prev = next - 1;
+      const double w  = (gap - prev->first) / (next->first - prev->first);
+      return (1. - w) * prev->second + w * next->second;
+    }
+  } // namespace
+
+  double ResolvedResistance::operator()(const std::string &geometry, const double a_over_h,
+                                        const double gap_over_h) const
+  {
+    const auto g = curves.find(geometry);
+    AssertThrow(g != curves.end(), ExcMessage("no resolved lubrication curve <" + geometry + ">"));
+    const auto &by_radius = g->second;
+    const double lo = by_radius.begin()->first, hi = by_radius.rbegin()->first;
+    if (a_over_h < lo * (1. - 1e-12) || a_over_h > hi * (1. + 1e-12))
+      {
+        char m[400];
+        std::snprintf(m, sizeof(m),
+                      "collision model = soft contact: the lubrication correction is calibrated for particles "
+                      "of %g to %g cells in (reduced) radius, this case has %.3g (%s); run "
+                      "bench/lubrication_calibration --radii-in-cells for it, or set lubrication activation gap = 0",
+                      lo, hi, a_over_h, geometry.c_str());
+        throw InputError(m);
+      }
+    auto upper = by_radius.lower_bound(a_over_h);
+    if (upper == by_radius.end())
+      --upper;
+    if (upper == by_radius.begin())
+      return interpolate(upper->second, gap_over_h);
+    const auto lower = std::prev(upper);
+    const double w   = (a_over_h - lower->first) / (upper->first - lower->first);
+    return (1. - w) * interpolate(lower->second, gap_over_h) + w * interpolate(upper->second, gap_over_h);
+  }
+
+  LubricationCorrection::LubricationCorrection(const CollisionParameters &parameters, const double h,
+                                               const double mu, const ResolvedResistance &resolved)
+    : resolved(resolved)
+    , h(h)
+    , mu(mu)
+    , g_a(parameters.lubrication_activation * h)
+    , epsilon_r(parameters.roughness_gap)
+  {
+    if (parameters.lubrication_activation > resolved.largest_gap())
+      {
+        char m[300];
+        std::snprintf(m, sizeof(m),
+                      "particles/collisions/lubrication activation gap = %g cells is beyond the calibrated "
+                      "range of the resolved lubrication (%g cells)",
+                      parameters.lubrication_activation, resolved.largest_gap());
+        throw InputError(m);
+      }
+  }
+
+  double LubricationCorrection::squeeze_form(const double R, const double gap)
+  {
+    return 3. * std::sqrt(2.) * M_PI * std::pow(R / gap, 1.5);
+  }
+
+  double LubricationCorrection::shear_form(const double R, const double gap)
+  {
+    return M_PI * std::sqrt(2. * R / gap);
+  }
+
+  LubricationCorrection::Coefficients LubricationCorrection::correction(const double R, const double gap,
+                                                                        const std::string &normal,
+                                                                        const double a_eq,
+                                                                        const double a_small) const
+  {
+    Coefficients c;
+    const double g = std::max(gap, epsilon_r * a_small); // epsilon_r is in radii of the smaller body
+    if (!(g < g_a))
+      return c;
+    // the wall's sliding at the same reduced radius, F_t = 2 c_s U: its table is 2 C_s
+    auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", R / h, s / h); };
+    auto C_n = [&](const double s) { return resolved(normal, a_eq / h, s / h); };
+    c.squeeze = mu * ((squeeze_form(R, g) - squeeze_form(R, g_a)) - (C_n(g) - C_n(g_a)));
+    c.shear   = mu * ((shear_form(R, g) - shear_form(R, g_a)) - (C_s(g) - C_s(g_a)));
+    // the resolved part may rise faster than the thin-gap form just below g_a (its noise):
+    // the correction adds resistance, never removes it
+    c.squeeze = std::max(c.squeeze, 0.);
+    c.shear   = std::max(c.shear, 0.);
+    return c;
+  }
+
+  LubricationCorrection::Coefficients LubricationCorrection::pair(const double a_p, const double a_q,
+                                                                  const double gap) const
+  {
+    const double R = a_p * a_q / (a_p + a_q);
+    return correction(R, gap, "pair_normal", 2. * R, std::min(a_p, a_q));
+  }
+
+  LubricationCorrection::Coefficients LubricationCorrection::wall(const double a, const double gap) const
+  {
+    return correction(a, gap, "wall_normal", a, a);
+  }
+} // namespace dlmfd

@@ -1,0 +1,422 @@
+#include <dlmfd/core/input_error.h>
+#include <dlmfd/particles/collision_model.h>
+#include <dlmfd/particles/soft_contact.h>
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include <cmath>
+#include <limits>
+
+namespace dlmfd
+{
+  BoxWalls::BoxWalls(const Parameters &p)
+    : geometry(p.geometry)
+  {
+    for (unsigned int s = 0; s < n_sides; ++s)
+      {
+        if (!geometry.periodic_side(s))
+          sides.push_back(s);
+        if (p.boundary.sides[s].velocity == SideCondition::Velocity::moving_wall)
+          velocity[s] = p.boundary.sides[s].wall_velocity;
+      }
+  }
+
+  double BoxWalls::distance(const Point<2> &x, const unsigned int side) const
+  {
+    switch (static_cast<Side>(side))
+      {
+        case Side::left:
+          return x[0];
+        case Side::right:
+          return geometry.length - x[0];
+        case Side::bottom:
+          return x[1];
+        default:
+          return geometry.height - x[1];
+      }
+  }
+
+  Tensor<1, 2> BoxWalls::normal(const unsigned int side)
+  {
+    Tensor<1, 2> n;
+    n[side / 2] = side % 2 == 0 ? 1. : -1.;
+    return n;
+  }
+
+  namespace
+  {
+    /// omega x r in 2D (omega along e_z).
+    Tensor<1, 2> spin(const double omega, const Tensor<1, 2> &r) { return Tensor<1, 2>({-omega * r[1], omega * r[0]}); }
+    /// The z component of r x F.
+    double moment(const Tensor<1, 2> &r, const Tensor<1, 2> &F) { return r[0] * F[1] - r[1] * F[0]; }
+  } // namespace
+
+  SoftContact::SoftContact(const Parameters &p, const double h)
+    : parameters(p.particles.collisions)
+    , walls(p)
+    , h(h)
+    , mu(1. / p.physics.reynolds)
+    , density_ratio(p.particles.density_ratio)
+    , time_step(p.time.time_step)
+    , law(parameters.restitution_coefficient, parameters.contact_duration * p.time.time_step,
+          parameters.friction_coefficient)
+    , lubrication(parameters, h, mu)
+    , neighbours(p.geometry)
+  {}
+
+  unsigned int SoftContact::substeps(const double dt) const
+  {
+    // T_c = contact duration x the run's time step, resolved by sub-steps per contact
+    const double T_c = parameters.contact_duration * time_step;
+    return std::max(1u, static_cast<unsigned int>(std::ceil(parameters.substeps_per_contact * dt / T_c - 1e-12)));
+  }
+
+  std::vector<SoftContact::Candidate> SoftContact::candidates(const std::vector<Particle> &particles,
+                                                              const double reach)
+  {
+    std::vector<Candidate> found;
+    neighbours.update(particles, reach);
+    for (const auto &pair : neighbours.pairs())
+      found.push_back({{pair.p, pair.q}, pair.separation});
+    for (unsigned int p = 0; p < particles.size(); ++p)
+      for (const unsigned int s : walls.sides)
+        {
+          const double d = walls.distance(particles[p].center, s);
+          if (d - particles[p].radius < reach)
+            found.push_back({{p, wall_key + s}, d * BoxWalls::normal(s)});
+        }
+    return found;
+  }
+
+  void SoftContact::step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+                         const std::vector<double> &old_angular_velocity, const double dt,
+                         std::vector<std::array<double, 3>> &force)
+  {
+    const unsigned int N = particles.size();
+    force.assign(N, {{0., 0., 0.}});
+    moved.resize(N);
+    turned.resize(N);
+    for (unsigned int p = 0; p < N; ++p) // the move of (52), unless a contact changes it
+      {
+        moved[p]  = 0.5 * dt * (old_velocity[p] + particles[p].velocity);
+        turned[p] = 0.5 * dt * (old_angular_velocity[p] + particles[p].angular_velocity);
+      }
+    n_contacts = 0;
+    // a particle moves less than a cell per step (ParticleMotion::move): two cells more
+    // than the activation gap find every pair that can touch or be lubricated in the step
+    const auto found = candidates(particles, lubrication.activation_gap() + 2. * h);
+    if (found.empty())
+      {
+        springs.clear();
+        return;
+      }
+
+    // the bodies that take part, numbered locally
+    std::map<unsigned int, unsigned int> local;
+    std::vector<unsigned int>            global;
+    auto add = [&](const unsigned int p) {
+      if (local.emplace(p, global.size()).second)
+        global.push_back(p);
+    };
+    for (const auto &c : found)
+      {
+        add(c.key.first);
+        if (c.key.second < wall_key)
+          add(c.key.second);
+      }
+    const unsigned int        n = global.size();
+    std::vector<Body>         body(n);
+    std::vector<Tensor<1, 2>> a_h(n), dX(n), half(n);
+    std::vector<double>       alpha_h(n), dtheta(n, 0.);
+    for (unsigned int b = 0; b < n; ++b)
+      {
+        const auto &P = particles[global[b]];
+        body[b]       = {density_ratio * P.area(), density_ratio * P.moment_of_inertia(), P.radius,
+                         old_velocity[global[b]], old_angular_velocity[global[b]]};
+        a_h[b]        = (P.velocity - body[b].U) / dt;
+        alpha_h[b]    = (P.angular_velocity - body[b].omega) / dt;
+      }
+
+    // the sparsity of the sub-step system: each candidate couples its bodies' 3 + 3 velocities
+    DynamicSparsityPattern dsp(3 * n, 3 * n);
+    for (unsigned int i = 0; i < 3 * n; ++i)
+      dsp.add(i, i);
+    for (const auto &c : found)
+      if (c.key.second < wall_key)
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            {
+              const unsigned int p = local[c.key.first], q = local[c.key.second];
+              dsp.add(3 * p + i, 3 * q + j);
+              dsp.add(3 * q + i, 3 * p + j);
+              dsp.add(3 * p + i, 3 * p + j);
+              dsp.add(3 * q + i, 3 * q + j);
+            }
+      else
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            dsp.add(3 * local[c.key.first] + i, 3 * local[c.key.first] + j);
+    SparsityPattern pattern;
+    pattern.copy_from(dsp);
+
+    const unsigned int n_sub = substeps(dt);
+    const double       dt_s  = dt / n_sub;
+    std::map<Key, Tensor<1, 2>> touching; // the springs of the contacts that last
+    struct Touch
+    {
+      Key          key;
+      unsigned int p, q;
+      bool         wall;
+      Tensor<1, 2> n;
+      double       l_p, l_q;
+    };
+    std::vector<Touch> arms; // the contacts of the sub-step
+    for (unsigned int k = 0; k < n_sub; ++k)
+      {
+        for (unsigned int b = 0; b < n; ++b)
+          half[b] = dX[b] + 0.5 * dt_s * body[b].U;
+        SparseMatrix<double> system(pattern);
+        Vector<double>       rhs(3 * n), V(3 * n);
+        for (unsigned int b = 0; b < n; ++b)
+          {
+            const double m[3] = {body[b].mass, body[b].mass, body[b].inertia};
+            const double v[3] = {body[b].U[0], body[b].U[1], body[b].omega};
+            const double a[3] = {a_h[b][0], a_h[b][1], alpha_h[b]};
+            for (unsigned int i = 0; i < 3; ++i)
+              {
+                system.add(3 * b + i, 3 * b + i, m[i] / dt_s);
+                rhs(3 * b + i) = m[i] * (v[i] / dt_s + a[i]);
+              }
+          }
+        touching.clear();
+        arms.clear();
+        unsigned int acting = 0;
+        for (const auto &c : found)
+          {
+            const bool         wall = c.key.second >= wall_key;
+            const unsigned int p = local[c.key.first], q = wall ? p : local[c.key.second];
+            // the body p's forces go to its rows; for a wall the particle is q, the wall p
+            Tensor<1, 2> s, n;
+            double       gap, l_p, l_q;
+            const Body  &Q = body[q];
+            if (wall)
+              {
+                const unsigned int side = c.key.second - wall_key;
+                n   = BoxWalls::normal(side);
+                gap = c.separation * n + half[q] * n - Q.radius; // the distance from the wall
+                l_p = std::numeric_limits<double>::infinity();
+                l_q = Q.radius;
+              }
+            else
+              {
+                s   = c.separation + half[q] - half[p];
+                n   = s / s.norm();
+                gap = s.norm() - body[p].radius - Q.radius;
+                const double stretch = 1. + gap / (body[p].radius + Q.radius);
+                l_p                  = stretch * body[p].radius;
+                l_q                  = stretch * Q.radius;
+              }
+            const Tensor<1, 2> V_wall = wall ? walls.velocity[c.key.second - wall_key] : Tensor<1, 2>();
+
+            // the lubrication correction, implicit: F = -R (V - V_wall)
+            const auto coefficients = wall ? lubrication.wall(Q.radius, gap) :
+                                             lubrication.pair(body[p].radius, Q.radius, gap);
+            if (coefficients.squeeze > 0. || coefficients.shear > 0.)
+              {
+                ++acting;
+                const auto R = CollisionModel::thin_gap_resistance(l_p, l_q, n, coefficients.squeeze,
+                                                                   coefficients.shear);
+                const unsigned int dofs[6] = {3 * p, 3 * p + 1, 3 * p + 2, 3 * q, 3 * q + 1, 3 * q + 2};
+                const unsigned int *rows = wall ? dofs + 3 : dofs;
+                for (unsigned int i = 0; i < R.m(); ++i)
+                  {
+                    for (unsigned int j = 0; j < R.n(); ++j)
+                      system.add(rows[i], rows[j], R(i, j));
+                    if (wall)
+                      rhs(rows[i]) += R(i, 0) * V_wall[0] + R(i, 1) * V_wall[1];
+                  }
+              }
+
+            // the soft contact, explicit at the mid-point
+            if (gap < 0.)
+              {
+                ++acting;
+                const Tensor<1, 2> v_q = Q.U + spin(Q.omega, -l_q * n);
+                const Tensor<1, 2> v_p = wall ? V_wall : body[p].U + spin(body[p].omega, l_p * n);
+                const double m_n = wall ? Q.mass : 1. / (1. / body[p].mass + 1. / Q.mass);
+                const double m_t = wall ? 1. / (1. / Q.mass + l_q * l_q / Q.inertia) :
+                                          1. / (1. / body[p].mass + l_p * l_p / body[p].inertia + 1. / Q.mass +
+                                                l_q * l_q / Q.inertia);
+                // the tangential spring at the mid-point, like the positions (with the slip of
+                // U_k now and of U_{k+1} after the solve): a forward-Euler spring would gain
+                // energy, some 13 % in amplitude over a sticking contact at 40 sub-steps
+                const Tensor<1, 2> v      = v_q - v_p;
+                const auto         old    = springs.find(c.key);
+                Tensor<1, 2>       spring = old == springs.end() ? Tensor<1, 2>() :
+                                                                   ContactLaw<2>::turn_into_tangent_plane(old->second, n);
+                spring += 0.5 * dt_s * (v - (v * n) * n);
+                const auto F = law.force(-gap, n, v, m_n, m_t, spring);
+                // the normal dashpot by the trapezoidal rule, -eta_n (v_n^k + v_n^{k+1})/2: half of
+                // it explicit here, half implicit below (explicit alone loses 16 % of e = 0.1)
+                const double       eta = law.normal_damping(m_n);
+                const Tensor<1, 2> Fq  = F.total() + 0.5 * eta * (v * n) * n;
+                const unsigned int dofs[4] = {3 * p, 3 * p + 1, 3 * q, 3 * q + 1};
+                for (unsigned int i = 0; i < 2; ++i)
+                  for (unsigned int j = 0; j < 2; ++j)
+                    {
+                      const double nn = 0.5 * eta * n[i] * n[j];
+                      system.add(dofs[2 + i], dofs[2 + j], nn);
+                      if (wall)
+                        rhs(dofs[2 + i]) += nn * V_wall[j];
+                      else
+                        {
+                          system.add(dofs[i], dofs[j], nn);
+                          system.add(dofs[i], dofs[2 + j], -nn);
+                          system.add(dofs[2 + i], dofs[j], -nn);
+                        }
+                    }
+                rhs(3 * q) += Fq[0];
+                rhs(3 * q + 1) += Fq[1];
+                rhs(3 * q + 2) += moment(-l_q * n, Fq);
+                if (!wall)
+                  {
+                    rhs(3 * p) -= Fq[0];
+                    rhs(3 * p + 1) -= Fq[1];
+                    rhs(3 * p + 2) -= moment(l_p * n, Fq);
+                  }
+                touching[c.key] = law.advance_spring(spring, F, n, v, m_t, 0.);
+                arms.push_back({c.key, p, q, wall, n, l_p, l_q});
+              }
+          }
+        n_contacts = acting;
+        springs.swap(touching);
+
+        SparseDirectUMFPACK solver;
+        solver.initialize(system);
+        solver.vmult(V, rhs);
+        for (unsigned int b = 0; b < n; ++b)
+          {
+            const Tensor<1, 2> U_new({V(3 * b), V(3 * b + 1)});
+            dX[b] = half[b] + 0.5 * dt_s * U_new;
+            dtheta[b] += 0.5 * dt_s * (body[b].omega + V(3 * b + 2));
+            body[b].U     = U_new;
+            body[b].omega = V(3 * b + 2);
+          }
+        for (const auto &t : arms) // the second half of the springs' stretch
+          {
+            const Tensor<1, 2> v = body[t.q].U + spin(body[t.q].omega, -t.l_q * t.n) -
+                                   (t.wall ? walls.velocity[t.key.second - wall_key] :
+                                             body[t.p].U + spin(body[t.p].omega, t.l_p * t.n));
+            springs[t.key] += 0.5 * dt_s * (v - (v * t.n) * t.n);
+          }
+      }
+
+    for (unsigned int b = 0; b < n; ++b)
+      {
+        const unsigned int p = global[b];
+        auto              &P = particles[p];
+        force[p]  = {{body[b].mass * (body[b].U[0] - P.velocity[0]) / dt, body[b].mass * (body[b].U[1] - P.velocity[1]) / dt,
+                      body[b].inertia * (body[b].omega - P.angular_velocity) / dt}};
+        P.velocity         = body[b].U;
+        P.angular_velocity = body[b].omega;
+        moved[p]           = dX[b];
+        turned[p]          = dtheta[b];
+      }
+  }
+
+  void SoftContact::evaluate(const std::vector<Particle> &particles, std::vector<std::array<double, 3>> &force)
+  {
+    const unsigned int N = particles.size();
+    force.assign(N, {{0., 0., 0.}});
+    n_contacts = 0;
+    for (const auto &c : candidates(particles, lubrication.activation_gap()))
+      {
+        const bool         wall = c.key.second >= wall_key;
+        const unsigned int p = c.key.first, q = wall ? p : c.key.second;
+        const Particle    &Q = particles[q];
+        Tensor<1, 2>       n;
+        double             gap, l_p, l_q;
+        if (wall)
+          {
+            n   = BoxWalls::normal(c.key.second - wall_key);
+            gap = c.separation * n - Q.radius;
+            l_p = std::numeric_limits<double>::infinity();
+            l_q = Q.radius;
+          }
+        else
+          {
+            n                    = c.separation / c.separation.norm();
+            gap                  = c.separation.norm() - particles[p].radius - Q.radius;
+            const double stretch = 1. + gap / (particles[p].radius + Q.radius);
+            l_p                  = stretch * particles[p].radius;
+            l_q                  = stretch * Q.radius;
+          }
+        const Tensor<1, 2> V_wall = wall ? walls.velocity[c.key.second - wall_key] : Tensor<1, 2>();
+        const auto coefficients = wall ? lubrication.wall(Q.radius, gap) : lubrication.pair(particles[p].radius, Q.radius, gap);
+        const auto R = CollisionModel::thin_gap_resistance(l_p, l_q, n, coefficients.squeeze, coefficients.shear);
+        std::array<double, 6> V{};
+        if (wall)
+          V = {{Q.velocity[0] - V_wall[0], Q.velocity[1] - V_wall[1], Q.angular_velocity, 0., 0., 0.}};
+        else
+          V = {{particles[p].velocity[0], particles[p].velocity[1], particles[p].angular_velocity, Q.velocity[0],
+                Q.velocity[1], Q.angular_velocity}};
+        std::array<double, 6> F{};
+        for (unsigned int i = 0; i < R.m(); ++i)
+          for (unsigned int j = 0; j < R.n(); ++j)
+            F[i] -= R(i, j) * V[j];
+        if (gap < 0.) // the normal contact (no tangential memory for a given motion)
+          {
+            const double m_n = wall ? density_ratio * Q.area() :
+                                      1. / (1. / (density_ratio * particles[p].area()) + 1. / (density_ratio * Q.area()));
+            const Tensor<1, 2> v = wall ? Q.velocity - V_wall : Q.velocity - particles[p].velocity;
+            const double       F_n = law.normal_stiffness(m_n) * -gap - law.normal_damping(m_n) * (v * n);
+            const unsigned int first = wall ? 0 : 3;
+            F[first] += F_n * n[0];
+            F[first + 1] += F_n * n[1];
+            if (!wall)
+              {
+                F[0] -= F_n * n[0];
+                F[1] -= F_n * n[1];
+              }
+          }
+        if (coefficients.squeeze > 0. || coefficients.shear > 0. || gap < 0.)
+          ++n_contacts;
+        if (wall)
+          for (unsigned int i = 0; i < 3; ++i)
+            force[q][i] += F[i];
+        else
+          for (unsigned int i = 0; i < 3; ++i)
+            {
+              force[p][i] += F[i];
+              force[q][i] += F[3 + i];
+            }
+      }
+  }
+
+  void SoftContact::save(StateWriter &out) const
+  {
+    std::vector<double>       keys;
+    std::vector<Tensor<1, 2>> values;
+    for (const auto &[key, spring] : springs)
+      {
+        keys.push_back(key.first);
+        keys.push_back(key.second);
+        values.push_back(spring);
+      }
+    out.write("contact_spring_keys", keys);
+    out.write("contact_springs", values);
+  }
+
+  void SoftContact::load(StateReader &in)
+  {
+    const auto keys   = in.doubles("contact_spring_keys");
+    const auto values = in.tensors("contact_springs", keys.size() / 2);
+    springs.clear();
+    for (unsigned int i = 0; i < values.size(); ++i)
+      springs[{static_cast<unsigned int>(keys[2 * i]), static_cast<unsigned int>(keys[2 * i + 1])}] = values[i];
+  }
+} // namespace dlmfd

@@ -1,0 +1,293 @@
+// collision model = soft contact: the contact law against its formulas (in
+// 2D and 3D), dry collisions of the sub-stepped particle equations against
+// the set restitution coefficient and contact duration and against the
+// rigid-body impulse theory of an oblique impact with friction, momentum and
+// angular momentum to round-off, and the lubrication correction continuous
+// at the activation gap and bounded at the roughness gap.
+#include <dlmfd/core/input_error.h>
+#include <dlmfd/particles/collision_model.h>
+#include <dlmfd/particles/contact_law.h>
+#include <dlmfd/particles/lubrication_correction.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace dlmfd;
+
+TEST(ContactLaw, SpringAndDashpotFollowFromRestitutionAndDuration)
+{
+  const double e = 0.8, T_c = 0.02, m = 3.;
+  const ContactLaw<2> law(e, T_c, 0.3);
+  EXPECT_NEAR(law.normal_stiffness(m), m * (M_PI * M_PI + std::log(e) * std::log(e)) / (T_c * T_c), 1e-9);
+  EXPECT_NEAR(law.normal_damping(m), -2. * m * std::log(e) / T_c, 1e-12);
+  // a linear oscillator with these: damped half period T_c and e = exp(-eta T_c / 2m)
+  const double k = law.normal_stiffness(m), eta = law.normal_damping(m);
+  EXPECT_NEAR(M_PI / std::sqrt(k / m - eta * eta / (4 * m * m)), T_c, 1e-12);
+  EXPECT_NEAR(std::exp(-eta * T_c / (2 * m)), e, 1e-12);
+
+  // the force on q: normal spring-dashpot, tangential spring-dashpot, Coulomb's limit
+  const Tensor<1, 2> n({0., 1.}), v({0.01, -0.5}), spring({-1e-4, 0.});
+  const double       m_t = 1.;
+  const auto         f   = law.force(1e-3, n, v, m, m_t, spring);
+  EXPECT_NEAR(f.normal[1], k * 1e-3 + eta * 0.5, 1e-9);
+  EXPECT_NEAR(f.normal[0], 0., 1e-15);
+  const double F_t = -law.normal_stiffness(m_t) * -1e-4 - law.normal_damping(m_t) * 0.01;
+  EXPECT_FALSE(f.sliding);
+  EXPECT_NEAR(f.tangential[0], F_t, 1e-9);
+  // a larger slip slides: |F_t| = mu |F_n| along the trial force
+  const auto g = law.force(1e-3, n, Tensor<1, 2>({-3., -0.5}), m, m_t, Tensor<1, 2>());
+  EXPECT_TRUE(g.sliding);
+  EXPECT_NEAR(g.tangential[0], 0.3 * g.normal[1], 1e-9 * g.normal[1]);
+  // then the spring carries the Coulomb force with the dashpot: -k_t xi - eta_t v_t = F_t
+  const auto xi = law.advance_spring(Tensor<1, 2>(), g, n, Tensor<1, 2>({-3., -0.5}), m_t, 1e-4);
+  EXPECT_NEAR(-law.normal_stiffness(m_t) * xi[0] - law.normal_damping(m_t) * -3., g.tangential[0], 1e-9);
+  // the spring turns with the contact, its length kept
+  const auto turned = ContactLaw<2>::turn_into_tangent_plane(Tensor<1, 2>({1., 1.}), n);
+  EXPECT_NEAR(turned[0], std::sqrt(2.), 1e-14);
+  EXPECT_NEAR(turned[1], 0., 1e-14);
+
+  // the same law in 3D: the tangent plane is a plane
+  const ContactLaw<3> law3(e, T_c, 0.3);
+  const auto          f3 = law3.force(1e-3, Tensor<1, 3>({0., 0., 1.}), Tensor<1, 3>({1e-3, 2e-3, -0.5}), m, m_t,
+                             Tensor<1, 3>());
+  EXPECT_NEAR(f3.normal[2], k * 1e-3 + eta * 0.5, 1e-9);
+  EXPECT_NEAR(f3.tangential[1] / f3.tangential[0], 2., 1e-12);
+  EXPECT_NEAR(f3.tangential[2], 0., 1e-15);
+}
+
+namespace
+{
+  /// A closed box without fluid forces that matter: the collisions of the
+  /// sub-stepped particle equations alone (U* = U^n: no acceleration).
+  Parameters dry_box(const double e, const double mu_c)
+  {
+    Parameters p;
+    p.geometry.length                = 8.;
+    p.geometry.height                = 8.;
+    p.geometry.cells_per_unit_length = 8;
+    p.physics.reynolds               = 10.;
+    p.time.time_step                 = 1e-3;
+    p.particles.density_ratio        = 2.;
+    p.particles.motion               = ParticleParameters::Motion::free;
+    auto &c                          = p.particles.collisions;
+    c.model                          = CollisionParameters::Model::soft_contact;
+    c.restitution_coefficient        = e;
+    c.friction_coefficient           = mu_c;
+    c.lubrication_activation         = 0.; // dry: no lubrication
+    return p;
+  }
+  Particle particle(const double x, const double y, const double a, const double ux, const double uy,
+                    const double omega = 0.)
+  {
+    ParticleDescription d;
+    d.center           = Point<2>(x, y);
+    d.radius           = a;
+    d.velocity         = Tensor<1, 2>({ux, uy});
+    d.angular_velocity = omega;
+    return Particle(d);
+  }
+
+  /// Runs the collision step and the move until no contact is left (and at
+  /// least @p min_steps steps); returns the steps in contact.
+  unsigned int collide(CollisionModel &model, std::vector<Particle> &particles, const double dt,
+                       const unsigned int max_steps = 2000)
+  {
+    unsigned int in_contact = 0, steps = 0;
+    bool         touched    = false;
+    for (; steps < max_steps; ++steps)
+      {
+        std::vector<Tensor<1, 2>> U;
+        std::vector<double>       w;
+        for (const auto &P : particles)
+          {
+            U.push_back(P.velocity);
+            w.push_back(P.angular_velocity);
+          }
+        model.step(particles, U, w, dt);
+        for (unsigned int p = 0; p < particles.size(); ++p)
+          {
+            particles[p].center += (*model.displacement())[p];
+            particles[p].orientation += (*model.rotation())[p];
+          }
+        const bool contact = model.last_contacts() > 0;
+        in_contact += contact;
+        touched = touched || contact;
+        if (touched && !contact)
+          break;
+      }
+    EXPECT_LT(steps, max_steps);
+    return in_contact;
+  }
+} // namespace
+
+TEST(SoftContact, DryBinaryCollisionGivesTheRestitutionCoefficientAndDuration)
+{
+  for (const double e : {0.97, 0.5, 0.1})
+    {
+      const Parameters p = dry_box(e, 0.);
+      CollisionModel   model(p, 1. / 8);
+      // unequal disks, head on along a tilted line of centres
+      const Tensor<1, 2>    n({0.6, 0.8});
+      std::vector<Particle> particles = {particle(3., 3., 0.5, 0., 0.), particle(0., 0., 0.3, 0., 0.)};
+      particles[1].center   = particles[0].center + (0.8 + 0.004) * n;
+      particles[0].velocity = 0.7 * n;
+      particles[1].velocity = -0.5 * n;
+      const double m0 = particles[0].area(), m1 = particles[1].area();
+      const Tensor<1, 2> momentum = m0 * particles[0].velocity + m1 * particles[1].velocity;
+      const double       approach = (particles[0].velocity - particles[1].velocity) * n;
+      const unsigned int steps    = collide(model, particles, p.time.time_step);
+      const double       separation = (particles[1].velocity - particles[0].velocity) * n;
+      EXPECT_NEAR(separation / approach, e, 0.01 * e) << "e_dry " << e;
+      // the contact lasts T_c = 10 time steps (to a step: the contact starts and ends inside one)
+      EXPECT_NEAR(steps, p.particles.collisions.contact_duration, 1.) << "e_dry " << e;
+      const Tensor<1, 2> after = m0 * particles[0].velocity + m1 * particles[1].velocity;
+      EXPECT_NEAR((after - momentum).norm(), 0., 1e-13 * momentum.norm());
+      EXPECT_NEAR(particles[0].angular_velocity, 0., 1e-13); // head on: no spin
+    }
+}
+
+TEST(SoftContact, ObliqueImpactOnAWallFollowsTheImpulseTheory)
+{
+  // a disk hits the bottom wall at the speed v_n with the tangential speed v_t of its contact point;
+  // rigid-body impact theory with Coulomb friction (e.g. Maw, Barber & Fawcett 1976; Joseph & Hunt
+  // 2004), for the impact parameter psi = v_t / v_n, K^2 = I/(m a^2) = 1/2 for a disk:
+  // - gross sliding (psi > psi_c = mu (1 + e)(1 + 1/K^2)): the tangential impulse is mu (1 + e) m v_n,
+  //   the contact point leaves at psi_out = psi - mu (1 + e)(1 + 1/K^2);
+  // - sticking (psi << psi_c): the tangential spring reverses the slip, psi_out = -e psi.
+  const double e = 0.9, mu_c = 0.2, v_n = 0.5, a = 0.5;
+  const double psi_c = mu_c * (1 + e) * 3.;
+  for (const double psi : {0.1 * psi_c, 2. * psi_c, 4. * psi_c})
+    {
+      const Parameters      p = dry_box(e, mu_c);
+      CollisionModel        model(p, 1. / 8);
+      std::vector<Particle> particles = {particle(4., a + 0.002, a, psi * v_n, -v_n)};
+      collide(model, particles, p.time.time_step);
+      const auto  &P       = particles[0];
+      const double out_n   = P.velocity[1];
+      const double out_psi = (P.velocity[0] + P.angular_velocity * a) / v_n; // the contact point's slip (omega x (-a e_y))
+      EXPECT_NEAR(out_n, e * v_n, 0.01 * e * v_n) << "psi " << psi;
+      if (psi > psi_c)
+        {
+          // the tangential impulse is mu times the normal one (that of the measured restitution),
+          // to the dashpot's pull at the end of the contact, where the friction takes mu |F_n|
+          const double J_n = v_n + out_n;
+          EXPECT_NEAR(psi * v_n - P.velocity[0], mu_c * J_n, 5e-3 * mu_c * J_n) << "psi " << psi;
+          EXPECT_NEAR(out_psi, psi - mu_c * J_n / v_n * 3., 5e-3 * psi_c) << "psi " << psi;
+        }
+      else
+        EXPECT_NEAR(out_psi, -e * psi, 0.05 * psi) << "psi " << psi;
+      // the angular momentum about the contact point is conserved by a wall force through it
+      const double I = 0.5 * P.area() * a * a;
+      EXPECT_NEAR(I * P.angular_velocity - P.area() * a * P.velocity[0], -P.area() * a * psi * v_n,
+                  1e-12 * P.area() * a * psi * v_n)
+        << "psi " << psi;
+    }
+}
+
+TEST(SoftContact, FrictionalPairCollisionConservesMomentumAndAngularMomentum)
+{
+  const Parameters      p = dry_box(0.7, 0.3);
+  CollisionModel        model(p, 1. / 8);
+  std::vector<Particle> particles = {particle(3., 3., 0.4, 0.3, 0.1, 2.), particle(3.79, 3.3, 0.45, -0.4, -0.2, -1.)};
+  auto totals = [&]() {
+    Tensor<1, 2> P;
+    double       L = 0.;
+    for (const auto &b : particles)
+      {
+        P += b.area() * b.velocity;
+        L += 0.5 * b.area() * b.radius * b.radius * b.angular_velocity +
+             b.area() * (b.center[0] * b.velocity[1] - b.center[1] * b.velocity[0]);
+      }
+    return std::make_pair(P, L);
+  };
+  // the angular momentum about the origin needs the positions of the same instant: compare
+  // at step ends, where the sub-steps give both
+  const auto [P0, L0] = totals();
+  collide(model, particles, p.time.time_step);
+  const auto [P1, L1] = totals();
+  EXPECT_NEAR((P1 - P0).norm(), 0., 1e-13);
+  EXPECT_NEAR(L1, L0, 1e-12);
+  EXPECT_GT(std::abs(particles[0].angular_velocity - 2.), 0.1); // friction acted
+}
+
+TEST(SoftContact, OverlapBeyondTheContactLimitNamesThePairAndTheRemedy)
+{
+  const Parameters      p = dry_box(0.9, 0.1);
+  CollisionModel        model(p, 1. / 8);
+  std::vector<Particle> particles = {particle(2., 2., 0.5, 0., 0.), particle(2.96, 2., 0.5, 0., 0.)};
+  EXPECT_NO_THROW(model.check_overlap(particles, 1., true)); // 0.08 a < 0.1 a
+  particles[1].center[0] = 2.94;                              // 0.12 a
+  try
+    {
+      model.check_overlap(particles, 1., true);
+      FAIL() << "no error";
+    }
+  catch (const RunError &e)
+    {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("particles 0 and 1 overlap by 0.12 radii"), std::string::npos) << m;
+      EXPECT_NE(m.find("contact duration"), std::string::npos) << m;
+    }
+}
+
+namespace
+{
+  /// A resolved resistance that follows a/h-independent curves: C(g) = 10 h/(g + h) (normal) and 2 (flat).
+  std::string synthetic_table()
+  {
+    std::string csv = "geometry,a_over_h,gap_over_h,resistance\n";
+    for (const std::string g : {"pair_normal", "wall_normal", "wall_tangential"})
+      for (const int m : {4, 16})
+        for (int i = 0; i <= 60; ++i)
+          {
+            const double s = 0.05 + 0.1 * i;
+            csv += g + "," + std::to_string(m) + "," + std::to_string(s) + "," +
+                   std::to_string(g == "wall_tangential" ? 2. : 10. / (s + 1.)) + "\n";
+          }
+    return csv;
+  }
+} // namespace
+
+TEST(LubricationCorrection, ContinuousAtActivationBoundedAtRoughness)
+{
+  CollisionParameters c;
+  c.lubrication_activation = 2.;
+  c.roughness_gap          = 5e-3;
+  const double             h = 1. / 16, mu = 0.1, a = 0.5;
+  const ResolvedResistance table(synthetic_table());
+  const LubricationCorrection lubrication(c, h, mu, table);
+  const double g_a = 2. * h;
+  EXPECT_EQ(lubrication.pair(a, a, g_a).squeeze, 0.);
+  EXPECT_EQ(lubrication.wall(a, g_a * 1.01).shear, 0.);
+  // just below g_a: small (continuous)
+  const auto just = lubrication.pair(a, a, g_a * (1 - 1e-8));
+  EXPECT_LT(just.squeeze, 1e-5);
+  // below: [S(g) - S(g_a)] - [C(g) - C(g_a)], S the thin-gap form at R = a/2
+  const double g = 0.3 * h;
+  const double S = LubricationCorrection::squeeze_form(a / 2, g) - LubricationCorrection::squeeze_form(a / 2, g_a);
+  // the table is linear between its gaps 0.05 + 0.1 i (to 6 digits)
+  auto         tabulated = [](const double s) { return std::stod(std::to_string(10. / (s + 1.))); };
+  const double C = 0.5 * (tabulated(0.25) + tabulated(0.35)) - 0.5 * (tabulated(1.95) + tabulated(2.05));
+  EXPECT_NEAR(lubrication.pair(a, a, g).squeeze, mu * (S - C), 1e-6 * mu * S);
+  EXPECT_NEAR(lubrication.pair(a, a, g).shear,
+              mu * (LubricationCorrection::shear_form(a / 2, g) - LubricationCorrection::shear_form(a / 2, g_a)),
+              1e-9);
+  // bounded: below epsilon_r a, and in contact, the value at epsilon_r a
+  const auto frozen = lubrication.pair(a, a, 5e-3 * a);
+  EXPECT_EQ(lubrication.pair(a, a, 1e-6).squeeze, frozen.squeeze);
+  EXPECT_EQ(lubrication.pair(a, a, -0.01).squeeze, frozen.squeeze);
+  EXPECT_GT(frozen.squeeze, lubrication.pair(a, a, 0.01).squeeze);
+  // the thin-gap forms of the reference
+  EXPECT_NEAR(LubricationCorrection::squeeze_form(a, 1e-3), 3 * std::sqrt(2.) * M_PI * std::pow(a / 1e-3, 1.5), 1e-6);
+  // a radius outside the table names the remedy
+  try
+    {
+      lubrication.pair(0.1, 0.1, 0.01); // 1.6 cells
+      FAIL() << "no error";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("bench/lubrication_calibration"), std::string::npos) << e.what();
+    }
+}
