@@ -539,8 +539,10 @@ namespace dlmfd
                       "soft contact: the particle equations are integrated with this many sub-steps per "
                       "contact duration (the restitution coefficient is kept to 0.2 % at 40).");
     prm.declare_entry("lubrication activation gap", "2", Patterns::Double(0.),
-                      "soft contact: the gap (in fluid cells h) below which the lubrication correction "
-                      "acts; it is continuous there (0). 0: no lubrication correction.");
+                      "soft contact: the gap (in radii of the smaller particle) below which the lubrication "
+                      "the mesh misses is added; it is 0 there (continuous). Where the mesh resolves the gap: "
+                      "the resolved squeeze force is 3 % short at 16 cells, 9 % at 8. 0: no lubrication "
+                      "correction.");
     prm.declare_entry("roughness gap", "5e-3", Patterns::Double(1e-8, 1.),
                       "soft contact: epsilon_r, in radii: below this gap (and in contact) the lubrication "
                       "correction keeps its value at epsilon_r (the surface roughness).");
@@ -893,6 +895,10 @@ namespace dlmfd
           fail({"particles", "brownian motion"}, "thermal energy",
                "fluctuating hydrodynamics without particles needs k_B T (thermal energy > 0)");
       }
+    if (particles.collisions.model == CollisionParameters::Model::soft_contact &&
+        !(particles.collisions.restitution_coefficient > 0.))
+      fail({"particles", "collisions"}, "restitution coefficient",
+           "soft contact needs e_dry > 0 (its dashpot is -2 m ln(e)/T_c); a nearly plastic contact is e = 0.01");
     if (particles.random.number > 0 && particles.random.area_fraction > 0.)
       fail({"particles", "random suspension"}, "area fraction",
            "give the number of particles or the area fraction of the random suspension, not both");

@@ -83,25 +83,31 @@ namespace dlmfd
   {
     const auto g = curves.find(geometry);
     AssertThrow(g != curves.end(), ExcMessage("no resolved lubrication curve <" + geometry + ">"));
-    const auto &by_radius = g->second;
+    const auto  &by_radius = g->second;
     const double lo = by_radius.begin()->first, hi = by_radius.rbegin()->first;
+    auto         fail = [&](const char *what, const double value) {
+      char m[400];
+      std::snprintf(m, sizeof(m),
+                    "collision model = soft contact: the lubrication correction is calibrated for %s, this case "
+                    "needs %.3g (%s); run bench/lubrication_calibration for it (--radii-in-cells, --largest-gap), "
+                    "or set particles/collisions/lubrication activation gap = 0",
+                    what, value, geometry.c_str());
+      throw InputError(m);
+    };
     if (a_over_h < lo * (1. - 1e-12) || a_over_h > hi * (1. + 1e-12))
-      {
-        char m[400];
-        std::snprintf(m, sizeof(m),
-                      "collision model = soft contact: the lubrication correction is calibrated for particles "
-                      "of %g to %g cells in (reduced) radius, this case has %.3g (%s); run "
-                      "bench/lubrication_calibration --radii-in-cells for it, or set lubrication activation gap = 0",
-                      lo, hi, a_over_h, geometry.c_str());
-        throw InputError(m);
-      }
-    auto upper = by_radius.lower_bound(a_over_h);
+      fail(("radii of " + std::to_string(int(lo)) + " to " + std::to_string(int(hi)) + " cells").c_str(),
+           a_over_h);
+    auto upper = by_radius.lower_bound(a_over_h * (1. - 1e-12));
     if (upper == by_radius.end())
       --upper;
-    if (upper == by_radius.begin())
+    const bool on_a_radius = std::abs(upper->first - a_over_h) <= 1e-12 * a_over_h;
+    const auto lower       = upper == by_radius.begin() || on_a_radius ? upper : std::prev(upper);
+    for (const auto *curve : {&lower->second, &upper->second})
+      if (gap_over_h > curve->back().first * (1. + 1e-9))
+        fail(("gaps up to " + std::to_string(curve->back().first) + " cells").c_str(), gap_over_h);
+    if (lower == upper)
       return interpolate(upper->second, gap_over_h);
-    const auto lower = std::prev(upper);
-    const double w   = (a_over_h - lower->first) / (upper->first - lower->first);
+    const double w = (a_over_h - lower->first) / (upper->first - lower->first);
     return (1. - w) * interpolate(lower->second, gap_over_h) + w * interpolate(upper->second, gap_over_h);
   }
 
@@ -110,23 +116,13 @@ namespace dlmfd
     : resolved(resolved)
     , h(h)
     , mu(mu)
-    , g_a(parameters.lubrication_activation * h)
+    , activation(parameters.lubrication_activation)
     , epsilon_r(parameters.roughness_gap)
-  {
-    if (parameters.lubrication_activation > resolved.largest_gap())
-      {
-        char m[300];
-        std::snprintf(m, sizeof(m),
-                      "particles/collisions/lubrication activation gap = %g cells is beyond the calibrated "
-                      "range of the resolved lubrication (%g cells)",
-                      parameters.lubrication_activation, resolved.largest_gap());
-        throw InputError(m);
-      }
-  }
+  {}
 
-  double LubricationCorrection::squeeze_form(const double R, const double gap)
+  double LubricationCorrection::squeeze_form(const double R, const double gap, const double kappa)
   {
-    return 3. * std::sqrt(2.) * M_PI * std::pow(R / gap, 1.5);
+    return 3. * std::sqrt(2.) * M_PI * std::pow(R / gap, 1.5) * (1. + kappa * gap / R);
   }
 
   double LubricationCorrection::shear_form(const double R, const double gap)
@@ -136,20 +132,21 @@ namespace dlmfd
 
   LubricationCorrection::Coefficients LubricationCorrection::correction(const double R, const double gap,
                                                                         const std::string &normal,
-                                                                        const double a_eq,
+                                                                        const double kappa, const double a_eq,
                                                                         const double a_small) const
   {
     Coefficients c;
-    const double g = std::max(gap, epsilon_r * a_small); // epsilon_r is in radii of the smaller body
+    const double g_a = activation * a_small;
+    const double g   = std::max(gap, epsilon_r * a_small);
     if (!(g < g_a))
       return c;
-    // the wall's sliding at the same reduced radius, F_t = 2 c_s U: its table is 2 C_s
-    auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", R / h, s / h); };
+    // the wall's sliding of a cylinder of the same size, F_t = 2 c_s U: its table is 2 C_s
+    auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", a_eq / h, s / h); };
     auto C_n = [&](const double s) { return resolved(normal, a_eq / h, s / h); };
-    c.squeeze = mu * ((squeeze_form(R, g) - squeeze_form(R, g_a)) - (C_n(g) - C_n(g_a)));
+    c.squeeze = mu * ((squeeze_form(R, g, kappa) - squeeze_form(R, g_a, kappa)) - (C_n(g) - C_n(g_a)));
     c.shear   = mu * ((shear_form(R, g) - shear_form(R, g_a)) - (C_s(g) - C_s(g_a)));
-    // the resolved part may rise faster than the thin-gap form just below g_a (its noise):
-    // the correction adds resistance, never removes it
+    // where the resolved part rises faster than the thin-gap form (its noise as the bodies
+    // cross the cells), the correction adds nothing: it never removes resistance
     c.squeeze = std::max(c.squeeze, 0.);
     c.shear   = std::max(c.shear, 0.);
     return c;
@@ -159,11 +156,13 @@ namespace dlmfd
                                                                   const double gap) const
   {
     const double R = a_p * a_q / (a_p + a_q);
-    return correction(R, gap, "pair_normal", 2. * R, std::min(a_p, a_q));
+    return correction(R, gap, "pair_normal", pair_next_order, 2. * R, std::min(a_p, a_q));
   }
 
   LubricationCorrection::Coefficients LubricationCorrection::wall(const double a, const double gap) const
   {
-    return correction(a, gap, "wall_normal", a, a);
+    return correction(a, gap, "wall_normal", wall_next_order, a, a);
   }
+
+  double LubricationCorrection::reach(const double a_max) const { return activation * a_max; }
 } // namespace dlmfd

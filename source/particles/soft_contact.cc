@@ -108,7 +108,10 @@ namespace dlmfd
     n_contacts = 0;
     // a particle moves less than a cell per step (ParticleMotion::move): two cells more
     // than the activation gap find every pair that can touch or be lubricated in the step
-    const auto found = candidates(particles, lubrication.activation_gap() + 2. * h);
+    double a_max = 0.;
+    for (const auto &P : particles)
+      a_max = std::max(a_max, P.radius);
+    const auto found = candidates(particles, lubrication.reach(a_max) + 2. * h);
     if (found.empty())
       {
         springs.clear();
@@ -333,7 +336,10 @@ namespace dlmfd
     const unsigned int N = particles.size();
     force.assign(N, {{0., 0., 0.}});
     n_contacts = 0;
-    for (const auto &c : candidates(particles, lubrication.activation_gap()))
+    double a_max = 0.;
+    for (const auto &P : particles)
+      a_max = std::max(a_max, P.radius);
+    for (const auto &c : candidates(particles, lubrication.reach(a_max)))
       {
         const bool         wall = c.key.second >= wall_key;
         const unsigned int p = c.key.first, q = wall ? p : c.key.second;

@@ -252,24 +252,26 @@ namespace
 TEST(LubricationCorrection, ContinuousAtActivationBoundedAtRoughness)
 {
   CollisionParameters c;
-  c.lubrication_activation = 2.;
+  c.lubrication_activation = 0.25; // radii: 2 cells
   c.roughness_gap          = 5e-3;
   const double             h = 1. / 16, mu = 0.1, a = 0.5;
   const ResolvedResistance table(synthetic_table());
   const LubricationCorrection lubrication(c, h, mu, table);
   const double g_a = 2. * h;
+  const double kappa = LubricationCorrection::pair_next_order;
   EXPECT_EQ(lubrication.pair(a, a, g_a).squeeze, 0.);
   EXPECT_EQ(lubrication.wall(a, g_a * 1.01).shear, 0.);
   // just below g_a: small (continuous)
   const auto just = lubrication.pair(a, a, g_a * (1 - 1e-8));
   EXPECT_LT(just.squeeze, 1e-5);
-  // below: [S(g) - S(g_a)] - [C(g) - C(g_a)], S the thin-gap form at R = a/2
+  // below: [S(g) - S(g_a)] - [C(g) - C(g_a)], S the thin-gap form at R = a/2 with its next order
   const double g = 0.3 * h;
-  const double S = LubricationCorrection::squeeze_form(a / 2, g) - LubricationCorrection::squeeze_form(a / 2, g_a);
+  const double S = LubricationCorrection::squeeze_form(a / 2, g, kappa) -
+                   LubricationCorrection::squeeze_form(a / 2, g_a, kappa);
   // the table is linear between its gaps 0.05 + 0.1 i (to 6 digits)
   auto         tabulated = [](const double s) { return std::stod(std::to_string(10. / (s + 1.))); };
   const double C = 0.5 * (tabulated(0.25) + tabulated(0.35)) - 0.5 * (tabulated(1.95) + tabulated(2.05));
-  EXPECT_NEAR(lubrication.pair(a, a, g).squeeze, mu * (S - C), 1e-6 * mu * S);
+  EXPECT_NEAR(lubrication.pair(a, a, g).squeeze, mu * (S - C), 1e-9 * mu * S);
   EXPECT_NEAR(lubrication.pair(a, a, g).shear,
               mu * (LubricationCorrection::shear_form(a / 2, g) - LubricationCorrection::shear_form(a / 2, g_a)),
               1e-9);
@@ -278,16 +280,24 @@ TEST(LubricationCorrection, ContinuousAtActivationBoundedAtRoughness)
   EXPECT_EQ(lubrication.pair(a, a, 1e-6).squeeze, frozen.squeeze);
   EXPECT_EQ(lubrication.pair(a, a, -0.01).squeeze, frozen.squeeze);
   EXPECT_GT(frozen.squeeze, lubrication.pair(a, a, 0.01).squeeze);
-  // the thin-gap forms of the reference
+  // the thin-gap forms of the reference, and the next-order terms: two equal cylinders 3 pi
+  // (a/g)^{3/2} + 16.1 (a/g)^{1/2} per unit mu U at +-U (closing speed 2U), the wall 21/20 g/a
   EXPECT_NEAR(LubricationCorrection::squeeze_form(a, 1e-3), 3 * std::sqrt(2.) * M_PI * std::pow(a / 1e-3, 1.5), 1e-6);
-  // a radius outside the table names the remedy
-  try
+  EXPECT_NEAR(2. * LubricationCorrection::squeeze_form(a / 2, 0.01, kappa),
+              3 * M_PI * std::pow(a / 0.01, 1.5) + 16.1 * std::pow(a / 0.01, 0.5), 1e-9);
+  // a radius or a gap outside the table names the remedy
+  for (const auto &[radius, activation] : {std::make_pair(0.1, 0.25), std::make_pair(0.5, 1.)})
     {
-      lubrication.pair(0.1, 0.1, 0.01); // 1.6 cells
-      FAIL() << "no error";
-    }
-  catch (const InputError &e)
-    {
-      EXPECT_NE(std::string(e.what()).find("bench/lubrication_calibration"), std::string::npos) << e.what();
+      c.lubrication_activation = activation;
+      const LubricationCorrection outside(c, h, mu, table);
+      try
+        {
+          outside.pair(radius, radius, 0.01); // 1.6 cells; a gap of 8 cells
+          FAIL() << "no error";
+        }
+      catch (const InputError &e)
+        {
+          EXPECT_NE(std::string(e.what()).find("bench/lubrication_calibration"), std::string::npos) << e.what();
+        }
     }
 }

@@ -231,7 +231,7 @@ namespace dlmfd
     double       contact_duration        = 10.;  // T_c, in fluid time steps
     double       friction_coefficient    = 0.15; // mu_c of Coulomb's law
     unsigned int substeps_per_contact    = 40;   // sub-steps of the particle equations over T_c
-    double       lubrication_activation  = 2.;   // the gap below which the correction acts, in fluid cells h
+    double       lubrication_activation  = 2.;   // the gap below which the correction acts, in radii
     double       roughness_gap           = 5e-3; // epsilon_r: the correction is frozen below it, in radii
     double       contact_overlap_limit   = 0.1;  // soft contact: an overlap beyond this (in radii) stops the run
   };

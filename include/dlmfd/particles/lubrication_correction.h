@@ -4,25 +4,28 @@
 //
 //   c(g) = [S(g) - S(g_a)] - [C(g) - C(g_a)]   for g < g_a, 0 beyond,
 //
-// with g frozen at the roughness gap epsilon_r below it (and in contact).
-// S are the 2D thin-gap (Reynolds) forms of two cylinders or a cylinder and
-// a wall (../shared/reference/lubrication_2d.md: squeeze 3 sqrt(2) pi mu
-// (R/g)^{3/2}, shear pi mu sqrt(2R/g), R the reduced radius); C is the
+// with g frozen at the roughness gap epsilon_r below it (and in contact),
+// g_a and epsilon_r in radii of the smaller body. S are the 2D thin-gap
+// (Reynolds) forms of two cylinders or a cylinder and a wall
+// (../shared/reference/lubrication_2d.md: squeeze 3 sqrt(2) pi mu
+// (R/g)^{3/2}, shear pi mu sqrt(2R/g), R the reduced radius), the squeeze
+// with its next-order term (R/g)^{1/2}, which is a third of the force at
+// g = a/4 and must be in S because g_a lies where the mesh resolves the
+// gap (the resolved force is 9 % short at 8 cells, 52 % at 2); C is the
 // resistance the DLM/FD method itself resolves at this a/h, measured by
 // bench/lubrication_calibration in prescribed-motion Stokes runs and
 // compiled in (data/resolved_lubrication.csv). Why differences from g_a:
 // the resolved force carries the far field (which depends on the box and is
-// resolved) and the near field down to a few cells; what it misses below g_a
-// is the change of the near field, which the thin-gap forms describe
-// independently of the box. The correction is 0 at g_a (continuous) and
+// resolved); what the mesh misses below g_a is the change of the near field,
+// which the thin-gap forms describe independently of the box. The correction is 0 at g_a (continuous) and
 // bounded (it takes its value at epsilon_r below it), so no pair can lock
 // and the contact model takes over at g = 0.
 //
 // The two coefficients enter the contact-point form of the thin-gap
 // resistance (collision_model.cc): c_n multiplies the closing speed, c_s the
-// surface velocities. The pair's shear is calibrated on the wall's sliding
-// at the same reduced radius (the gap region, of width sqrt(2 R g), is what
-// the mesh resolves or not).
+// surface velocities. The pair's shear is calibrated on a cylinder of the
+// same size sliding along a wall (cylinders below 4 cells in radius are not
+// resolved near a wall at all: the calibration starts at 4).
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -75,21 +78,29 @@ namespace dlmfd
     Coefficients pair(double a_p, double a_q, double gap) const;
     /// A cylinder of radius @p a at the gap @p gap from a wall.
     Coefficients wall(double a, double gap) const;
-    /// g_a: the correction acts below it.
-    double activation_gap() const { return g_a; }
+    /// The largest activation gap of particles up to the radius @p a_max.
+    double reach(double a_max) const;
 
-    /// The thin-gap forms S (the reference's), per unit mu.
-    static double squeeze_form(double R, double gap);
+    /// The thin-gap forms S per unit mu: the squeeze 3 sqrt(2) pi (R/g)^{3/2} (1 + kappa g/R)
+    /// with its next-order term, the shear pi (2R/g)^{1/2}.
+    static double squeeze_form(double R, double gap, double kappa = 0.);
     static double shear_form(double R, double gap);
+    /// kappa of two equal cylinders: our boundary-integral solution (bench/two_cylinder_stokes,
+    /// doc/data/two_cylinder_stokes.csv), F = 3 pi mu U (a/g)^{3/2} + 16.1 mu U (a/g)^{1/2}
+    /// at +-U, i.e. kappa = 16.1 / (3 pi) / 2 with R = a/2 (used for unequal pairs too, in R).
+    static constexpr double pair_next_order = 16.1 / (3. * M_PI) / 2.;
+    /// kappa of a cylinder and a wall: 21/20, the expansion of the closed form
+    /// F = 4 pi mu V / (alpha - tanh alpha), cosh alpha = 1 + g/a (Jeffrey & Onishi, 1981).
+    static constexpr double wall_next_order = 21. / 20.;
 
   private:
-    /// c(g) of one geometry: R the reduced radius, a_eq the radius of the
-    /// calibration run with the same reduced radius, a_small the radius
-    /// epsilon_r is measured in.
-    Coefficients correction(double R, double gap, const std::string &normal, double a_eq,
+    /// c(g) of one geometry: R the reduced radius, @p kappa its next-order term, a_eq the
+    /// radius of the calibration run with the same reduced radius, a_small the radius the
+    /// activation and roughness gaps are measured in.
+    Coefficients correction(double R, double gap, const std::string &normal, double kappa, double a_eq,
                             double a_small) const;
 
     ResolvedResistance resolved;
-    double             h, mu, g_a, epsilon_r;
+    double             h, mu, activation, epsilon_r;
   };
 } // namespace dlmfd

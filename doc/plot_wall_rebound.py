@@ -1,0 +1,27 @@
+#!/usr/bin/python3
+"""e/e_dry of a cylinder thrown at a wall against the Stokes number (bench/wall_rebound,
+doc/data/wall_rebound_n<cells>.csv), beside the fit for spheres exp(-35/St) (Legendre et al.
+2006)."""
+import csv, glob, math, os, re
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+here = os.path.dirname(os.path.abspath(__file__))
+fig, ax = plt.subplots(figsize=(6, 4.2))
+for i, f in enumerate(sorted(glob.glob(os.path.join(here, "data", "wall_rebound_n*.csv")))):
+    n = int(re.search(r"_n(\d+)\.csv", f).group(1))
+    rows = list(csv.DictReader(open(f)))
+    ax.semilogx([float(r["St"]) for r in rows], [float(r["e_over_e_dry"]) for r in rows], "o-", color=f"C{i}",
+                label=f"dlmfd, soft contact, h = a/{n // 2}")
+St = [10 ** (k / 20) for k in range(0, 81)]
+ax.semilogx(St, [math.exp(-35 / s) for s in St], "k--", lw=0.8, label="spheres: exp(-35/St) (Legendre et al. 2006)")
+ax.set_xlabel("St = rho_r Re_p / 9")
+ax.set_ylabel("e / e_dry")
+ax.set_ylim(-0.05, 1.05)
+ax.legend(fontsize=8)
+ax.set_title("a cylinder thrown at a wall", fontsize=10)
+fig.tight_layout()
+out = os.path.join(here, "figures", "wall_rebound.png")
+fig.savefig(out, dpi=110)
+print("wrote", out)
