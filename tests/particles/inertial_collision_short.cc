@@ -1,10 +1,10 @@
 // An inertial kiss with collision model = soft contact: prm/drafting_kissing_tumbling.prm
 // with heavy disks (rho_r = 1.5, dt = 2e-4) at h = 1/40 (a = 4 h), the upper disk started
-// a radius above the lower one (and 1e-3 to the left) so that the pair kisses within
-// 0.16 time units. The surfaces touch (the soft contact acts: the smallest gap is an
-// overlap), the overlap stays far below the contact limit (0.1 a), the pair separates
-// again after the kiss (no locked pair), and the run ends without a stop. The same
-// digits on 1 and 2 ranks.
+// a radius above the lower one (and 1e-3 to the left) so that the pair kisses at t = 0.13,
+// falls as a doublet and tumbles apart by t = 0.3. The surfaces touch (the soft contact
+// acts: the smallest gap is an overlap), the overlap stays far below the contact limit
+// (0.1 a), the pair separates again after the kiss by more than a radius (no locked
+// pair), and the run ends without a stop. The same digits on 1 and 2 ranks.
 #include <dlmfd/simulation/simulation.h>
 
 #include "../tests.h"
@@ -24,8 +24,8 @@ int main(int argc, char **argv)
   const Parameters p = dlmfd_tests::case_parameters(
     dlmfd_tests::repository_file("prm/drafting_kissing_tumbling.prm"),
     {"geometry/cells per unit length=40", "particles/density ratio=1.5", "particles/particles=0.999, 7.1, 0.1; 1, 6.8, 0.1",
-     "particles/collisions/collision model=soft contact", "time/time step=2e-4", "time/end time=0.16",
-     "output/output directory=run", "output/verbose=false", "output/output interval=5"});
+     "particles/collisions/collision model=soft contact", "time/time step=2e-4", "time/end time=0.3",
+     "output/output directory=run", "output/verbose=false", "time/output interval=5"});
   Simulation<2> simulation(p, comm);
   simulation.run();
 
@@ -54,7 +54,7 @@ int main(int argc, char **argv)
       << ", the largest gap after it " << dlmfd_tests::digits(after / 0.1, 3) << " a" << std::endl;
   out << "the surfaces touched (gap < 0): " << dlmfd_tests::yes_no(smallest < 0.)
       << ", overlap below 0.05 a: " << dlmfd_tests::yes_no(smallest > -0.005)
-      << ", the pair separated by more than 0.05 a after the kiss: " << dlmfd_tests::yes_no(after > smallest + 0.005)
+      << ", the pair separated by more than a radius after the kiss: " << dlmfd_tests::yes_no(after > 0.1)
       << std::endl;
   out << "largest contact force on the upper disk " << dlmfd_tests::digits(contact_force, 3) << std::endl;
   for (unsigned int i = 0; i < particles.size(); ++i)

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 using namespace dlmfd;
 
@@ -138,6 +139,8 @@ TEST(SoftContact, DryBinaryCollisionGivesTheRestitutionCoefficientAndDuration)
       const double       approach = (particles[0].velocity - particles[1].velocity) * n;
       const unsigned int steps    = collide(model, particles, p.time.time_step);
       const double       separation = (particles[1].velocity - particles[0].velocity) * n;
+      std::cout << "e_dry " << e << ": measured " << separation / approach << " in " << steps << " steps"
+                << std::endl;
       EXPECT_NEAR(separation / approach, e, 0.01 * e) << "e_dry " << e;
       // the contact lasts T_c = 10 time steps (to a step: the contact starts and ends inside one)
       EXPECT_NEAR(steps, p.particles.collisions.contact_duration, 1.) << "e_dry " << e;
@@ -166,6 +169,7 @@ TEST(SoftContact, ObliqueImpactOnAWallFollowsTheImpulseTheory)
       const auto  &P       = particles[0];
       const double out_n   = P.velocity[1];
       const double out_psi = (P.velocity[0] + P.angular_velocity * a) / v_n; // the contact point's slip (omega x (-a e_y))
+      std::cout << "psi " << psi / psi_c << " psi_c: e_n " << out_n / v_n << ", psi_out " << out_psi << std::endl;
       EXPECT_NEAR(out_n, e * v_n, 0.01 * e * v_n) << "psi " << psi;
       if (psi > psi_c)
         {
