@@ -16,6 +16,10 @@
 //   of the ASD code, F^sP = F_0 tau exp(-tau e)/(1 - exp(-tau e)), e = gap/a.
 // - repulsive force: Glowinski et al. (2001), F = (rho - gap)^2 / epsilon_p
 //   below the gap rho (walls: the mirror particle, epsilon_p / 2).
+// - soft contact: a spring-dashpot contact with Coulomb friction and the
+//   lubrication the mesh misses, integrated in sub-steps of the particle
+//   equations that also give the move of the step (soft_contact.h); the
+//   rest of this class serves the two models above.
 //
 // The resistance is taken at U^{n+1} (implicit), the repulsive forces at the
 // gap of t^{n+1} linearised about t^n (gap^{n+1} = gap^n + dt (v^n +
