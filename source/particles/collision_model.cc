@@ -57,15 +57,12 @@ namespace dlmfd
 
   CollisionModel::CollisionModel(const Parameters &p, const double h)
     : parameters(p.particles.collisions)
-    , geometry(p.geometry)
+    , walls(p)
     , mu(1. / p.physics.reynolds)
     , h(h)
     , density_ratio(p.particles.density_ratio)
     , neighbours(p.geometry)
   {
-    for (unsigned int s = 0; s < n_sides; ++s)
-      if (p.boundary.sides[s].velocity == SideCondition::Velocity::moving_wall)
-        wall_velocity[s] = p.boundary.sides[s].wall_velocity;
     if (parameters.model == CollisionParameters::Model::soft_contact)
       soft = std::make_unique<SoftContact>(p, h);
   }
@@ -169,30 +166,6 @@ namespace dlmfd
     return {0., 0.};
   }
 
-  std::vector<unsigned int> CollisionModel::walls() const
-  {
-    std::vector<unsigned int> sides;
-    for (unsigned int s = 0; s < n_sides; ++s)
-      if (!geometry.periodic_side(s))
-        sides.push_back(s);
-    return sides;
-  }
-
-  double CollisionModel::wall_distance(const Point<2> &x, const unsigned int side) const
-  {
-    switch (static_cast<Side>(side))
-      {
-        case Side::left:
-          return x[0];
-        case Side::right:
-          return geometry.length - x[0];
-        case Side::bottom:
-          return x[1];
-        default:
-          return geometry.height - x[1];
-      }
-  }
-
   std::vector<CollisionModel::Contact> CollisionModel::find_contacts(const std::vector<Particle> &particles)
   {
     using Model = CollisionParameters::Model;
@@ -213,14 +186,12 @@ namespace dlmfd
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
         const auto &P = particles[p];
-        for (const unsigned int s : walls())
+        for (const unsigned int s : walls.sides)
           {
-            const double gap = wall_distance(P.center, s) - P.radius;
+            const double gap = walls.distance(P.center, s) - P.radius;
             if (gap >= reach)
               continue;
-            Tensor<1, 2> n; // from the wall into the box
-            n[s / 2] = s % 2 == 0 ? 1. : -1.;
-            contacts.push_back({p, numbers::invalid_unsigned_int, n,
+            contacts.push_back({p, numbers::invalid_unsigned_int, BoxWalls::normal(s),
                                 std::max(gap, parameters.overlap_gap * P.radius), s});
           }
       }
@@ -255,7 +226,7 @@ namespace dlmfd
         const auto [F, dF]   = normal_force(c.gap, a_scale, wall);
         const double       k = -dF * 0.5 * dt; // >= 0: the implicit part, like a squeeze term
         const Tensor<1, 2> v_old =
-          wall ? old_velocity[c.p] - wall_velocity[c.side] : old_velocity[c.q] - old_velocity[c.p];
+          wall ? old_velocity[c.p] - walls.velocity[c.side] : old_velocity[c.q] - old_velocity[c.p];
         const double f = std::max(0., F + dF * 0.5 * dt * (v_old * c.n)); // never attractive
         for (unsigned int x = 0; x < 2; ++x)
           for (unsigned int y = 0; y < 2; ++y)
@@ -273,7 +244,7 @@ namespace dlmfd
         if (wall)
           {
             // F = -R (V - V_wall) + f n: the wall's own motion goes to f
-            const Tensor<1, 2> Vw = wall_velocity[c.side];
+            const Tensor<1, 2> Vw = walls.velocity[c.side];
             for (unsigned int r = 0; r < 3; ++r)
               t.f[r] = t.R(r, 0) * Vw[0] + t.R(r, 1) * Vw[1];
             for (unsigned int x = 0; x < 2; ++x)
@@ -414,9 +385,9 @@ namespace dlmfd
     for (unsigned int p = 0; p < particles.size(); ++p)
       {
         const auto &P = particles[p];
-        for (const unsigned int s : walls())
+        for (const unsigned int s : walls.sides)
           {
-            const double distance = wall_distance(P.center, s);
+            const double distance = walls.distance(P.center, s);
             if (distance - P.radius < -limit * P.radius)
               {
                 char m[320];

@@ -36,6 +36,7 @@
 
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/core/state_archive.h>
+#include <dlmfd/particles/box_walls.h>
 #include <dlmfd/particles/neighbour_list.h>
 #include <dlmfd/particles/particle.h>
 
@@ -130,17 +131,13 @@ namespace dlmfd
     };
     std::vector<ContactTerms> contact_terms(const std::vector<Particle> &particles,
                                             const std::vector<Tensor<1, 2>> &old_velocity, double dt);
-    /// The sides that are walls (not periodic), and the distance of x to one.
-    std::vector<unsigned int> walls() const;
-    double                    wall_distance(const Point<2> &x, unsigned int side) const;
     /// Pairs and walls within reach of the forces.
     std::vector<Contact> find_contacts(const std::vector<Particle> &particles);
     /// The normal force and its gap derivative at @p gap (a: the radius it is scaled by).
     std::pair<double, double> normal_force(double gap, double a, bool wall) const;
 
     CollisionParameters                parameters;
-    GeometryParameters                 geometry;
-    std::array<Tensor<1, 2>, n_sides>  wall_velocity;
+    BoxWalls                           walls;
     double                             mu, h, density_ratio;
     NeighbourList                      neighbours;
     std::unique_ptr<SoftContact>       soft; // collision model = soft contact

@@ -22,6 +22,7 @@
 
 #include <dlmfd/core/parameters.h>
 #include <dlmfd/core/state_archive.h>
+#include <dlmfd/particles/box_walls.h>
 #include <dlmfd/particles/contact_law.h>
 #include <dlmfd/particles/lubrication_correction.h>
 #include <dlmfd/particles/neighbour_list.h>
@@ -33,20 +34,6 @@
 
 namespace dlmfd
 {
-  /// The plane walls of the box (its sides that are not periodic).
-  struct BoxWalls
-  {
-    explicit BoxWalls(const Parameters &parameters);
-    /// The distance of @p x to the wall @p side.
-    double distance(const Point<2> &x, unsigned int side) const;
-    /// The unit normal of @p side into the box.
-    static Tensor<1, 2> normal(unsigned int side);
-
-    GeometryParameters                geometry;
-    std::vector<unsigned int>         sides;
-    std::array<Tensor<1, 2>, n_sides> velocity; // of a moving wall, else 0
-  };
-
   class SoftContact
   {
   public:
