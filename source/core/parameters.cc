@@ -537,12 +537,12 @@ namespace dlmfd
                       "0.2); 0: frictionless.");
     prm.declare_entry("sub-steps per contact", "40", Patterns::Integer(8),
                       "soft contact: the particle equations are integrated with this many sub-steps per "
-                      "contact duration (the restitution coefficient is kept to 0.2 % at 40).");
+                      "contact duration (at 40 a dry collision keeps e_dry to 0.5 %, doc/verification.md 11).");
     prm.declare_entry("lubrication activation gap", "2", Patterns::Double(0.),
                       "soft contact: the gap (in radii of the smaller particle) below which the lubrication "
-                      "the mesh misses is added; it is 0 there (continuous). Where the mesh resolves the gap: "
-                      "the resolved squeeze force is 3 % short at 16 cells, 9 % at 8. 0: no lubrication "
-                      "correction.");
+                      "the mesh misses is added; it is 0 there (continuous). Set it where the mesh resolves the "
+                      "gap, where the resolved squeeze force is within a few per cent of the exact one "
+                      "(doc/verification.md 11). 0: no lubrication correction.");
     prm.declare_entry("roughness gap", "5e-3", Patterns::Double(1e-8, 1.),
                       "soft contact: epsilon_r, in radii: below this gap (and in contact) the lubrication "
                       "correction keeps its value at epsilon_r (the surface roughness).");

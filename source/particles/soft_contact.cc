@@ -221,8 +221,8 @@ namespace dlmfd
                                           1. / (1. / body[p].mass + l_p * l_p / body[p].inertia + 1. / Q.mass +
                                                 l_q * l_q / Q.inertia);
                 // the tangential spring at the mid-point, like the positions (with the slip of
-                // U_k now and of U_{k+1} after the solve): a forward-Euler spring would gain
-                // energy, some 13 % in amplitude over a sticking contact at 40 sub-steps
+                // U_k now and of U_{k+1} after the solve): a forward-Euler spring gains energy
+                // over a sticking contact (doc/verification.md section 11)
                 const Tensor<1, 2> v      = v_q - v_p;
                 const auto         old    = springs.find(c.key);
                 Tensor<1, 2>       spring = old == springs.end() ? Tensor<1, 2>() :
@@ -230,7 +230,7 @@ namespace dlmfd
                 spring += 0.5 * dt_s * (v - (v * n) * n);
                 const auto F = law.force(-gap, n, v, m_n, m_t, spring);
                 // the normal dashpot by the trapezoidal rule, -eta_n (v_n^k + v_n^{k+1})/2: half of
-                // it explicit here, half implicit below (explicit alone loses 16 % of e = 0.1)
+                // it explicit here, half implicit below (explicit alone damps small e too much)
                 const double       eta = law.normal_damping(m_n);
                 const Tensor<1, 2> Fq  = F.total() + 0.5 * eta * (v * n) * n;
                 const unsigned int dofs[4] = {3 * p, 3 * p + 1, 3 * q, 3 * q + 1};

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_particle.h"
+
 #include <cmath>
 #include <random>
 
@@ -159,16 +161,7 @@ namespace
     p.particles.motion               = ParticleParameters::Motion::free;
     return p;
   }
-  Particle particle(const double x, const double y, const double a, const double ux, const double uy,
-                    const double omega = 0.)
-  {
-    ParticleDescription d;
-    d.center           = Point<2>(x, y);
-    d.radius           = a;
-    d.velocity         = Tensor<1, 2>({ux, uy});
-    d.angular_velocity = omega;
-    return Particle(d);
-  }
+  using dlmfd_unit::particle;
 } // namespace
 
 TEST(CollisionStep, ConservesMomentumAcrossThePeriodicBoundaryAndSlowsTheApproach)

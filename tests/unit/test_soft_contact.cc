@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_particle.h"
+
 #include <cmath>
 #include <iostream>
 
@@ -78,16 +80,7 @@ namespace
     c.lubrication_activation         = 0.; // dry: no lubrication
     return p;
   }
-  Particle particle(const double x, const double y, const double a, const double ux, const double uy,
-                    const double omega = 0.)
-  {
-    ParticleDescription d;
-    d.center           = Point<2>(x, y);
-    d.radius           = a;
-    d.velocity         = Tensor<1, 2>({ux, uy});
-    d.angular_velocity = omega;
-    return Particle(d);
-  }
+  using dlmfd_unit::particle;
 
   /// Runs the collision step and the move until no contact is left (and at
   /// least @p min_steps steps); returns the steps in contact.

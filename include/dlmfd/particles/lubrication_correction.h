@@ -11,15 +11,17 @@
 // (R/g)^{3/2}, shear pi mu sqrt(2R/g), R the reduced radius), the squeeze
 // with its next-order term (R/g)^{1/2}, which is a third of the force at
 // g = a/4 and must be in S because g_a lies where the mesh resolves the
-// gap (the resolved force is 9 % short at 8 cells, 52 % at 2); C is the
+// gap, well above the few cells where the resolved force falls short; C is the
 // resistance the DLM/FD method itself resolves at this a/h, measured by
 // bench/lubrication_calibration in prescribed-motion Stokes runs and
 // compiled in (data/resolved_lubrication.csv). Why differences from g_a:
 // the resolved force carries the far field (which depends on the box and is
 // resolved); what the mesh misses below g_a is the change of the near field,
-// which the thin-gap forms describe independently of the box. The correction is 0 at g_a (continuous) and
-// bounded (it takes its value at epsilon_r below it), so no pair can lock
-// and the contact model takes over at g = 0.
+// which the thin-gap forms describe independently of the box. The
+// correction is 0 at g_a (continuous) and bounded (it takes its value at
+// epsilon_r below it), so no pair can lock and the contact model takes over
+// at g = 0. The resolved force also depends on the time step, so the
+// correction is exact at the calibration's (Re, dt) only (doc/method.md).
 //
 // The two coefficients enter the contact-point form of the thin-gap
 // resistance (collision_model.cc): c_n multiplies the closing speed, c_s the
