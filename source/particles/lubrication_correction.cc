@@ -36,31 +36,6 @@ namespace dlmfd
     AssertThrow(!curves.empty(), ExcMessage("the resolved lubrication table is empty"));
   }
 
-  double ResolvedResistance::smallest_radius() const
-  {
-    double m = 1e300;
-    for (const auto &[g, by_radius] : curves)
-      m = std::min(m, by_radius.begin()->first);
-    return m;
-  }
-
-  double ResolvedResistance::largest_radius() const
-  {
-    double m = 0.;
-    for (const auto &[g, by_radius] : curves)
-      m = std::max(m, by_radius.rbegin()->first);
-    return m;
-  }
-
-  double ResolvedResistance::largest_gap() const
-  {
-    double m = 1e300;
-    for (const auto &[g, by_radius] : curves)
-      for (const auto &[a, curve] : by_radius)
-        m = std::min(m, curve.back().first);
-    return m;
-  }
-
   namespace
   {
     /// Linear in the gap; below the smallest tabulated gap the resolved

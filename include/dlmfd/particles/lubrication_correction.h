@@ -54,10 +54,6 @@ namespace dlmfd
     /// between the two tabulated radii around it. Throws InputError outside
     /// the table's range.
     double operator()(const std::string &geometry, double a_over_h, double gap_over_h) const;
-    /// The smallest and largest tabulated radius (in cells), and the largest gap (in cells).
-    double smallest_radius() const;
-    double largest_radius() const;
-    double largest_gap() const;
 
   private:
     using Curve = std::vector<std::pair<double, double>>; // (gap/h, F/(mu V)), by gap
