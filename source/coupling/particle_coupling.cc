@@ -163,6 +163,10 @@ namespace dlmfd
     bodies.blocks  = &rigid_blocks;
     rigid_motions.apply_transpose(rigid->multiplier(), R_lambda);
     motion.particle_equations(step, dt, R_lambda, T_integral, T_moment, bodies.mass_over_dt, bodies.rhs);
+    if (const auto *contact = collisions.fluid_step_force()) // soft contact: the last step's contact force
+      for (unsigned int p = 0; p < contact->size() && contact->size() == state.size(); ++p)
+        for (unsigned int k = 0; k < 3; ++k)
+          bodies.rhs(3 * p + k) += (*contact)[p][k];
     rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
     motion.set_velocities(bodies.velocity, dt);
     // (72): U^{n+1} from U* with the lubrication and repulsive forces

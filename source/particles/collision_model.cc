@@ -76,6 +76,11 @@ namespace dlmfd
 
   const std::vector<double> *CollisionModel::rotation() const { return soft ? &soft->rotation() : nullptr; }
 
+  const std::vector<std::array<double, 3>> *CollisionModel::fluid_step_force() const
+  {
+    return soft ? &soft->fluid_step_force() : nullptr;
+  }
+
   void CollisionModel::save(StateWriter &out) const
   {
     if (soft)

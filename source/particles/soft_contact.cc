@@ -72,19 +72,22 @@ namespace dlmfd
         turned[p] = 0.5 * dt * (old_angular_velocity[p] + particles[p].angular_velocity);
       }
     n_contacts = 0;
+    // the contact force the fluid step's particle equations carried (U* has it), and this step's
+    std::vector<std::array<double, 3>> in_fluid_step(N, {{0., 0., 0.}});
+    if (contact_force.size() == N)
+      in_fluid_step.swap(contact_force);
+    contact_force.assign(N, {{0., 0., 0.}});
+    auto carried = [&](const unsigned int p) {
+      return in_fluid_step[p][0] != 0. || in_fluid_step[p][1] != 0. || in_fluid_step[p][2] != 0.;
+    };
     // a particle moves less than a cell per step (ParticleMotion::move): two cells more
     // than the activation gap find every pair that can touch or be lubricated in the step
     double a_max = 0.;
     for (const auto &P : particles)
       a_max = std::max(a_max, P.radius);
     const auto found = candidates(particles, lubrication.reach(a_max) + 2. * h);
-    if (found.empty())
-      {
-        springs.clear();
-        return;
-      }
 
-    // the bodies that take part, numbered locally
+    // the bodies that take part, numbered locally: the candidates' and those whose U* carries a contact force
     std::map<unsigned int, unsigned int> local;
     std::vector<unsigned int>            global;
     auto add = [&](const unsigned int p) {
@@ -97,6 +100,14 @@ namespace dlmfd
         if (c.key.second < wall_key)
           add(c.key.second);
       }
+    for (unsigned int p = 0; p < N; ++p)
+      if (carried(p))
+        add(p);
+    if (global.empty())
+      {
+        springs.clear();
+        return;
+      }
     const unsigned int        n = global.size();
     std::vector<Body>         body(n);
     std::vector<Tensor<1, 2>> a_h(n), dX(n), half(n);
@@ -104,10 +115,11 @@ namespace dlmfd
     for (unsigned int b = 0; b < n; ++b)
       {
         const auto &P = particles[global[b]];
+        const auto &F = in_fluid_step[global[b]];
         body[b]       = {density_ratio * P.area(), density_ratio * P.moment_of_inertia(), P.radius,
                          old_velocity[global[b]], old_angular_velocity[global[b]]};
-        a_h[b]        = (P.velocity - body[b].U) / dt;
-        alpha_h[b]    = (P.angular_velocity - body[b].omega) / dt;
+        a_h[b]        = (P.velocity - body[b].U) / dt - Tensor<1, 2>({F[0], F[1]}) / body[b].mass;
+        alpha_h[b]    = (P.angular_velocity - body[b].omega) / dt - F[2] / body[b].inertia;
       }
 
     // the sparsity of the sub-step system: each candidate couples its bodies' 3 + 3 velocities
@@ -142,6 +154,8 @@ namespace dlmfd
       bool         wall;
       Tensor<1, 2> n;
       double       l_p, l_q;
+      Tensor<1, 2> F_explicit; // on q
+      double       eta;        // the normal dashpot, half of it implicit
     };
     std::vector<Touch> arms; // the contacts of the sub-step
     for (unsigned int k = 0; k < n_sub; ++k)
@@ -258,7 +272,7 @@ namespace dlmfd
                     rhs(3 * p + 2) -= moment(l_p * n, Fq);
                   }
                 touching[c.key] = law.advance_spring(spring, F, n, v, m_t, 0.);
-                arms.push_back({c.key, p, q, wall, n, l_p, l_q});
+                arms.push_back({c.key, p, q, wall, n, l_p, l_q, Fq, eta});
               }
           }
         n_contacts = acting;
@@ -275,12 +289,25 @@ namespace dlmfd
             body[b].U     = U_new;
             body[b].omega = V(3 * b + 2);
           }
-        for (const auto &t : arms) // the second half of the springs' stretch
+        for (const auto &t : arms) // the second half of the springs' stretch; the contact force of the sub-step
           {
             const Tensor<1, 2> v = body[t.q].U + spin(body[t.q].omega, -t.l_q * t.n) -
                                    (t.wall ? walls.velocity[t.key.second - wall_key] :
                                              body[t.p].U + spin(body[t.p].omega, t.l_p * t.n));
             springs[t.key] += 0.5 * dt_s * (v - (v * t.n) * t.n);
+            const Tensor<1, 2> F = t.F_explicit - 0.5 * t.eta * (v * t.n) * t.n; // the dashpot's implicit half
+            const double       w = dt_s / dt;
+            auto              &Fq = contact_force[global[t.q]];
+            Fq[0] += w * F[0];
+            Fq[1] += w * F[1];
+            Fq[2] += w * moment(-t.l_q * t.n, F);
+            if (!t.wall)
+              {
+                auto &Fp = contact_force[global[t.p]];
+                Fp[0] -= w * F[0];
+                Fp[1] -= w * F[1];
+                Fp[2] -= w * moment(t.l_p * t.n, F);
+              }
           }
       }
 
@@ -288,8 +315,10 @@ namespace dlmfd
       {
         const unsigned int p = global[b];
         auto              &P = particles[p];
-        force[p]  = {{body[b].mass * (body[b].U[0] - P.velocity[0]) / dt, body[b].mass * (body[b].U[1] - P.velocity[1]) / dt,
-                      body[b].inertia * (body[b].omega - P.angular_velocity) / dt}};
+        const auto        &F = in_fluid_step[p];
+        force[p]  = {{F[0] + body[b].mass * (body[b].U[0] - P.velocity[0]) / dt,
+                      F[1] + body[b].mass * (body[b].U[1] - P.velocity[1]) / dt,
+                      F[2] + body[b].inertia * (body[b].omega - P.angular_velocity) / dt}};
         P.velocity         = body[b].U;
         P.angular_velocity = body[b].omega;
         moved[p]           = dX[b];
@@ -381,6 +410,10 @@ namespace dlmfd
       }
     out.write("contact_spring_keys", keys);
     out.write("contact_springs", values);
+    std::vector<double> carried;
+    for (const auto &F : contact_force)
+      carried.insert(carried.end(), F.begin(), F.end());
+    out.write("contact_force", carried);
   }
 
   void SoftContact::load(StateReader &in)
@@ -390,5 +423,9 @@ namespace dlmfd
     springs.clear();
     for (unsigned int i = 0; i < values.size(); ++i)
       springs[{static_cast<unsigned int>(keys[2 * i]), static_cast<unsigned int>(keys[2 * i + 1])}] = values[i];
+    const auto carried = in.doubles("contact_force");
+    contact_force.assign(carried.size() / 3, {{0., 0., 0.}});
+    for (unsigned int p = 0; p < contact_force.size(); ++p)
+      contact_force[p] = {{carried[3 * p], carried[3 * p + 1], carried[3 * p + 2]}};
   }
 } // namespace dlmfd

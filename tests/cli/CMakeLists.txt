@@ -126,6 +126,12 @@ set(_nanofluid_prm ${_dir}/../../prm/nanofluid.prm)
 set(_nanofluid --set "geometry/length=8" --set "geometry/height=8" --set "geometry/cells per unit length=8"
   --set "particles/random suspension/number of particles=4" --set "boundary conditions/top/wall temperature=8"
   --set "time/time step=0.001" --set "time/output interval=10")
+# soft contact: a cylinder thrown obliquely at the wall (prm/wall_collision.prm at h = a/4, St about 500), resumed
+# in the middle of its frictional contact (t = 0.59 to 0.645): the tangential spring and the contact force the
+# next fluid step carries are in the checkpoint
+set(_wall_collision_prm ${_dir}/../../prm/wall_collision.prm)
+set(_wall_collision --set "geometry/cells per unit length=8" --set "particles/particles=2, 1.0, 0.5, 0.3, -1"
+  --set "particles/density ratio=20" --set "physics/Reynolds number=500")
 set(_tight_solvers --set "linear solvers/velocity tolerance=1e-13" --set "linear solvers/pressure tolerance=1e-12"
   --set "linear solvers/temperature tolerance=1e-13")
 macro(dlmfd_restart_test name np case t_half t_end)
@@ -149,6 +155,8 @@ dlmfd_restart_test(catalyst_fluid_gradient_2_ranks 2 catalyst 0.1 0.2 ${_catalys
 dlmfd_restart_test(fd_cavity 1 cavity 0.01 0.02 --set "discretisation=finite difference" --set "output/write vtu=false")
 dlmfd_restart_test(suspension 1 suspension 0.1 0.2)
 dlmfd_restart_test(suspension_2_ranks 2 suspension 0.1 0.2)
+dlmfd_restart_test(soft_contact 1 wall_collision 0.61 0.7)
+dlmfd_restart_test(soft_contact_2_ranks 2 wall_collision 0.61 0.7)
 dlmfd_restart_test(brownian 1 nanofluid 0.05 0.1)
 dlmfd_restart_test(brownian_2_ranks 2 nanofluid 0.05 0.1)
 # written on 1 rank, resumed on 2: the mesh is repartitioned on loading. Against the

@@ -62,7 +62,10 @@ TEST(ContactLaw, SpringAndDashpotFollowFromRestitutionAndDuration)
 namespace
 {
   /// A closed box without fluid forces that matter: the collisions of the
-  /// sub-stepped particle equations alone (U* = U^n: no acceleration).
+  /// sub-stepped particle equations alone (U* = U^n + dt F_c/M: the fluid
+  /// step's particle equations carry only the last step's contact force).
+  constexpr double dry_density_ratio = 2.;
+
   Parameters dry_box(const double e, const double mu_c)
   {
     Parameters p;
@@ -71,7 +74,7 @@ namespace
     p.geometry.cells_per_unit_length = 8;
     p.physics.reynolds               = 10.;
     p.time.time_step                 = 1e-3;
-    p.particles.density_ratio        = 2.;
+    p.particles.density_ratio        = dry_density_ratio;
     p.particles.motion               = ParticleParameters::Motion::free;
     auto &c                          = p.particles.collisions;
     c.model                          = CollisionParameters::Model::soft_contact;
@@ -97,6 +100,13 @@ namespace
           {
             U.push_back(P.velocity);
             w.push_back(P.angular_velocity);
+          }
+        const auto &carried = *model.fluid_step_force();
+        for (unsigned int p = 0; p < carried.size(); ++p)
+          {
+            const double M = dry_density_ratio * particles[p].area(), I = dry_density_ratio * particles[p].moment_of_inertia();
+            particles[p].velocity += dt / M * Tensor<1, 2>({carried[p][0], carried[p][1]});
+            particles[p].angular_velocity += dt / I * carried[p][2];
           }
         model.step(particles, U, w, dt);
         for (unsigned int p = 0; p < particles.size(); ++p)
@@ -206,6 +216,45 @@ TEST(SoftContact, FrictionalPairCollisionConservesMomentumAndAngularMomentum)
   EXPECT_NEAR((P1 - P0).norm(), 0., 1e-13);
   EXPECT_NEAR(L1, L0, 1e-12);
   EXPECT_GT(std::abs(particles[0].angular_velocity - 2.), 0.1); // friction acted
+}
+
+TEST(SoftContact, RestingDiskCarriesItsWeightOutOfTheFluidStep)
+{
+  // A disk dropped, sliding, onto the bottom wall under a steady
+  // acceleration g (the fluid step's gravity): once it rests on the wall, the contact force the next fluid
+  // step carries balances the weight, so that step's U* stays U^n (no weight
+  // is put into the fluid) and the sub-steps keep it at rest.
+  const Parameters      p = dry_box(0.5, 0.2);
+  CollisionModel        model(p, 1. / 8);
+  const double          g = 0.5;
+  std::vector<Particle> particles = {particle(3., 0.5 + 0.01, 0.5, 0.02, -0.2)};
+  const double          dt = p.time.time_step, M = dry_density_ratio * particles[0].area();
+  double                fluid_step_change = 0.;
+  for (unsigned int step = 0; step < 3000; ++step)
+    {
+      const std::vector<Tensor<1, 2>> U = {particles[0].velocity};
+      const std::vector<double>       w = {particles[0].angular_velocity};
+      const auto                     &carried = *model.fluid_step_force();
+      Tensor<1, 2>                    F({0., -M * g});
+      if (!carried.empty())
+        F += Tensor<1, 2>({carried[0][0], carried[0][1]});
+      particles[0].velocity += dt / M * F; // the fluid step: U* = U^n + dt (weight + carried)/M
+      if (!carried.empty())
+        particles[0].angular_velocity += dt / (dry_density_ratio * particles[0].moment_of_inertia()) * carried[0][2];
+      fluid_step_change = (particles[0].velocity - U[0]).norm();
+      model.step(particles, U, w, dt);
+      particles[0].center += (*model.displacement())[0];
+    }
+  const auto &carried = *model.fluid_step_force();
+  EXPECT_NEAR(carried[0][1] / (M * g), 1., 1e-8); // the weight
+  EXPECT_LT(fluid_step_change, 1e-10 * g * dt);
+  EXPECT_LT(std::abs(particles[0].velocity[1]), 1e-10);
+  // friction turned the slide into rolling: U = U_0 / (1 + I/(M a^2)) = 2/3 U_0, omega a = -U, no tangential force
+  EXPECT_NEAR(carried[0][0], 0., 1e-10);
+  EXPECT_NEAR(particles[0].velocity[0], 2. / 3. * 0.02, 1e-8);
+  EXPECT_NEAR(particles[0].angular_velocity * 0.5, -particles[0].velocity[0], 1e-8);
+  EXPECT_NEAR(model.last_force()[0][1] / (M * g), 1., 1e-8); // the short-range force reported: the whole of it
+  EXPECT_LT(particles[0].center[1] - 0.5, 0.);                 // resting on its overlap
 }
 
 TEST(SoftContact, OverlapBeyondTheContactLimitNamesThePairAndTheRemedy)

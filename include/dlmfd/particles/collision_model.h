@@ -70,6 +70,10 @@ namespace dlmfd
     /// move of (52)).
     const std::vector<Tensor<1, 2>> *displacement() const;
     const std::vector<double>       *rotation() const;
+    /// collision model = soft contact: the contact force (F_x, F_y, torque)
+    /// per particle that the fluid step's particle equations (52) carry, the
+    /// mean of the last step (soft_contact.h says why); else nullptr.
+    const std::vector<std::array<double, 3>> *fluid_step_force() const;
     /// The contact memory (the tangential springs of soft contact) in the checkpoint.
     void save(StateWriter &out) const;
     void load(StateReader &in);

@@ -18,6 +18,18 @@
 // centres at moment arms that add up to the centre distance: momentum and
 // angular momentum are conserved. The tangential springs are the contacts'
 // memory between steps (and in the checkpoint).
+//
+// The contact force of a step also goes into the next fluid step's particle
+// equations (52) (fluid_step_force()), and the sub-steps add only what the
+// contact force of their step differs from it (a_h above is then (U* - U^n)/dt
+// - F_c^{n-1}/M): a particle resting on others or on a wall would otherwise
+// carry its weight into the fluid in every multiplier step, the coupled
+// fluid and particle accelerating together under gravity before the contact
+// stops the particle alone. That fluid momentum, spread unevenly through a
+// bed, drives a creeping flow that never lets the bed rest (doc/verification.md
+// section 11). The lubrication correction stays in the sub-steps alone: its
+// resistance is stiff (R dt / M >> 1 near contact), and an explicit copy of it
+// in the multiplier step would throw the fluid about.
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -42,7 +54,8 @@ namespace dlmfd
     /// The sub-steps of one fluid step of @p dt: U* (the particles'
     /// velocities) becomes U^{n+1}, and displacement()/rotation() the move
     /// over the step. @p old_velocity, @p old_angular_velocity: U^n.
-    /// @p force: M (U^{n+1} - U*)/dt per particle (F_x, F_y, torque).
+    /// @p force: the short-range force of the step per particle (F_x, F_y,
+    /// torque), M (U^{n+1} - U*)/dt + the fluid_step_force() the step's U* had.
     void step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
               const std::vector<double> &old_angular_velocity, double dt, std::vector<std::array<double, 3>> &force);
     /// The forces at the current positions and velocities (particles whose
@@ -54,6 +67,10 @@ namespace dlmfd
     const std::vector<double>       &rotation() const { return turned; }
     unsigned int                     last_contacts() const { return n_contacts; }
     unsigned int                     substeps(double dt) const;
+    /// The mean contact force (F_x, F_y, torque) per particle over the last
+    /// step, which the next fluid step's particle equations carry (empty:
+    /// none yet).
+    const std::vector<std::array<double, 3>> &fluid_step_force() const { return contact_force; }
 
     void save(StateWriter &out) const;
     void load(StateReader &in);
@@ -84,6 +101,7 @@ namespace dlmfd
     LubricationCorrection    lubrication;
     NeighbourList            neighbours;
     std::map<Key, Tensor<1, 2>> springs;
+    std::vector<std::array<double, 3>> contact_force; // fluid_step_force()
     std::vector<Tensor<1, 2>> moved;
     std::vector<double>       turned;
     unsigned int              n_contacts = 0;
