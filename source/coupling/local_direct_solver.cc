@@ -40,7 +40,7 @@ namespace dlmfd
     return klu->n;
   }
 
-  void LocalDirectSolver::factorise(const SparseMatrix<double> &A)
+  void LocalDirectSolver::factorise(const SparseMatrix<double> &A, const bool keep_stored_zeros)
   {
     Klu &k = *klu;
     k.release();
@@ -54,7 +54,7 @@ namespace dlmfd
         // deal.II keeps the diagonal first; KLU gets each row sorted
         row.clear();
         for (auto entry = A.begin(i); entry != A.end(i); ++entry)
-          if (entry->value() != 0. || entry->column() == i)
+          if (keep_stored_zeros || entry->value() != 0. || entry->column() == i)
             row.emplace_back(entry->column(), entry->value());
         std::sort(row.begin(), row.end());
         for (const auto &[j, v] : row)
@@ -73,6 +73,29 @@ namespace dlmfd
     k.numeric = klu_factor(k.start.data(), k.index.data(), k.values.data(), k.symbolic, &k.common);
     if (!k.numeric)
       throw std::runtime_error("KLU: the factorisation failed (status " + std::to_string(k.common.status) +
+                               (k.common.status == KLU_SINGULAR ? ", singular" : "") + ")");
+  }
+
+  void LocalDirectSolver::refactorise(const SparseMatrix<double> &A)
+  {
+    Klu &k = *klu;
+    if (k.n == 0)
+      return;
+    if (!k.numeric || A.m() != static_cast<unsigned int>(k.n) || A.n_nonzero_elements() != k.values.size())
+      throw std::runtime_error("KLU: refactorise needs a factorise(A, true) of the same sparsity pattern first");
+    std::vector<std::pair<int, double>> row;
+    unsigned int                        position = 0;
+    for (unsigned int i = 0; i < A.m(); ++i)
+      {
+        row.clear();
+        for (auto entry = A.begin(i); entry != A.end(i); ++entry)
+          row.emplace_back(entry->column(), entry->value());
+        std::sort(row.begin(), row.end());
+        for (const auto &entry : row)
+          k.values[position++] = entry.second;
+      }
+    if (!klu_refactor(k.start.data(), k.index.data(), k.values.data(), k.symbolic, k.numeric, &k.common))
+      throw std::runtime_error("KLU: the refactorisation failed (status " + std::to_string(k.common.status) +
                                (k.common.status == KLU_SINGULAR ? ", singular" : "") + ")");
   }
 

@@ -1,9 +1,9 @@
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/coupling/local_direct_solver.h>
 #include <dlmfd/particles/collision_model.h>
 #include <dlmfd/particles/soft_contact.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
@@ -122,27 +122,30 @@ namespace dlmfd
         alpha_h[b]    = (P.angular_velocity - body[b].omega) / dt - F[2] / body[b].inertia;
       }
 
+    // each candidate's bodies, numbered locally (q = p for a wall)
+    std::vector<std::pair<unsigned int, unsigned int>> ends(found.size());
+    for (unsigned int i = 0; i < found.size(); ++i)
+      {
+        const unsigned int p = local[found[i].key.first];
+        ends[i]              = {p, found[i].key.second >= wall_key ? p : local[found[i].key.second]};
+      }
     // the sparsity of the sub-step system: each candidate couples its bodies' 3 + 3 velocities
     DynamicSparsityPattern dsp(3 * n, 3 * n);
     for (unsigned int i = 0; i < 3 * n; ++i)
       dsp.add(i, i);
-    for (const auto &c : found)
-      if (c.key.second < wall_key)
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int j = 0; j < 3; ++j)
-            {
-              const unsigned int p = local[c.key.first], q = local[c.key.second];
-              dsp.add(3 * p + i, 3 * q + j);
-              dsp.add(3 * q + i, 3 * p + j);
-              dsp.add(3 * p + i, 3 * p + j);
-              dsp.add(3 * q + i, 3 * q + j);
-            }
-      else
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int j = 0; j < 3; ++j)
-            dsp.add(3 * local[c.key.first] + i, 3 * local[c.key.first] + j);
+    for (const auto &[p, q] : ends)
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          {
+            dsp.add(3 * p + i, 3 * q + j);
+            dsp.add(3 * q + i, 3 * p + j);
+            dsp.add(3 * p + i, 3 * p + j);
+            dsp.add(3 * q + i, 3 * q + j);
+          }
     SparsityPattern pattern;
     pattern.copy_from(dsp);
+    SparseMatrix<double> system(pattern);
+    Vector<double>       rhs(3 * n), V(3 * n);
 
     const unsigned int n_sub = substeps(dt);
     const double       dt_s  = dt / n_sub;
@@ -158,12 +161,12 @@ namespace dlmfd
       double       eta;        // the normal dashpot, half of it implicit
     };
     std::vector<Touch> arms; // the contacts of the sub-step
+    LocalDirectSolver  solver; // the sub-steps' systems share their sparsity pattern
     for (unsigned int k = 0; k < n_sub; ++k)
       {
         for (unsigned int b = 0; b < n; ++b)
           half[b] = dX[b] + 0.5 * dt_s * body[b].U;
-        SparseMatrix<double> system(pattern);
-        Vector<double>       rhs(3 * n), V(3 * n);
+        system = 0.;
         for (unsigned int b = 0; b < n; ++b)
           {
             const double m[3] = {body[b].mass, body[b].mass, body[b].inertia};
@@ -178,10 +181,11 @@ namespace dlmfd
         touching.clear();
         arms.clear();
         unsigned int acting = 0;
-        for (const auto &c : found)
+        for (unsigned int i_c = 0; i_c < found.size(); ++i_c)
           {
+            const auto        &c    = found[i_c];
             const bool         wall = c.key.second >= wall_key;
-            const unsigned int p = local[c.key.first], q = wall ? p : local[c.key.second];
+            const auto [p, q]       = ends[i_c];
             // the body p's forces go to its rows; for a wall the particle is q, the wall p
             Tensor<1, 2> s, n;
             double       gap, l_p, l_q;
@@ -278,9 +282,11 @@ namespace dlmfd
         n_contacts = acting;
         springs.swap(touching);
 
-        SparseDirectUMFPACK solver;
-        solver.initialize(system);
-        solver.vmult(V, rhs);
+        if (k == 0)
+          solver.factorise(system, true);
+        else
+          solver.refactorise(system);
+        solver.solve(rhs.begin(), V.begin());
         for (unsigned int b = 0; b < n; ++b)
           {
             const Tensor<1, 2> U_new({V(3 * b), V(3 * b + 1)});

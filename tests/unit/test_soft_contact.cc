@@ -5,9 +5,14 @@
 // angular momentum to round-off, and the lubrication correction continuous
 // at the activation gap and bounded at the roughness gap.
 #include <dlmfd/core/input_error.h>
+#include <dlmfd/coupling/local_direct_solver.h>
 #include <dlmfd/particles/collision_model.h>
 #include <dlmfd/particles/contact_law.h>
 #include <dlmfd/particles/lubrication_correction.h>
+
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
 
 #include <gtest/gtest.h>
 
@@ -255,6 +260,46 @@ TEST(SoftContact, RestingDiskCarriesItsWeightOutOfTheFluidStep)
   EXPECT_NEAR(particles[0].angular_velocity * 0.5, -particles[0].velocity[0], 1e-8);
   EXPECT_NEAR(model.last_force()[0][1] / (M * g), 1., 1e-8); // the short-range force reported: the whole of it
   EXPECT_LT(particles[0].center[1] - 0.5, 0.);                 // resting on its overlap
+}
+
+TEST(LocalDirectSolver, RefactorisationKeepsThePatternWithItsZeros)
+{
+  // the sub-steps' systems: one sparsity pattern, values that change (an entry
+  // 0 at the first factorisation, a contact that starts later, included)
+  DynamicSparsityPattern dsp(4, 4);
+  for (unsigned int i = 0; i < 4; ++i)
+    for (unsigned int j = 0; j < 4; ++j)
+      if (i == j || i + 1 == j || j + 1 == i)
+        dsp.add(i, j);
+  SparsityPattern pattern;
+  pattern.copy_from(dsp);
+  SparseMatrix<double> A(pattern);
+  for (unsigned int i = 0; i < 4; ++i)
+    A.set(i, i, 2. + i);
+  A.set(0, 1, 0.5);
+  A.set(1, 0, 0.5); // (1, 2) and (2, 1) stored, 0
+  LocalDirectSolver solver;
+  solver.factorise(A, true);
+  const double b[4] = {1., 2., 3., 4.};
+  double       x[4];
+  solver.solve(b, x);
+  EXPECT_NEAR(x[3], 4. / 5., 1e-15);
+  A.set(1, 2, -1.);
+  A.set(2, 1, -1.);
+  A.set(3, 3, 7.);
+  solver.refactorise(A);
+  solver.solve(b, x);
+  Vector<double> r(4), xv(x, x + 4);
+  A.vmult(r, xv);
+  for (unsigned int i = 0; i < 4; ++i)
+    EXPECT_NEAR(r(i), b[i], 1e-14);
+  SparsityPattern      smaller;
+  DynamicSparsityPattern d2(4, 4);
+  for (unsigned int i = 0; i < 4; ++i)
+    d2.add(i, i);
+  smaller.copy_from(d2);
+  SparseMatrix<double> diagonal(smaller);
+  EXPECT_THROW(solver.refactorise(diagonal), std::runtime_error); // another pattern
 }
 
 TEST(SoftContact, OverlapBeyondTheContactLimitNamesThePairAndTheRemedy)

@@ -27,8 +27,15 @@ namespace dlmfd
     LocalDirectSolver &operator=(const LocalDirectSolver &) = delete;
 
     /// Factorises the symmetric @p A (stored entries of value 0 off the
-    /// diagonal are left out). A singular A: throws std::runtime_error.
-    void factorise(const SparseMatrix<double> &A);
+    /// diagonal are left out, unless @p keep_stored_zeros). A singular A:
+    /// throws std::runtime_error.
+    void factorise(const SparseMatrix<double> &A, bool keep_stored_zeros = false);
+    /// Factorises a matrix with the values of @p A on the stored entries of
+    /// the last factorise(A_0, true), A_0 of the same sparsity pattern: KLU's
+    /// refactorisation, which keeps the analysis (ordering, blocks) and the
+    /// pivot sequence, for a sequence of matrices that differ in their values
+    /// only (the soft contact's sub-steps).
+    void refactorise(const SparseMatrix<double> &A);
     /// dst = A^-1 src, size() values each (src == dst allowed).
     void solve(const double *src, double *dst) const;
     unsigned int size() const;
