@@ -16,7 +16,7 @@ namespace dlmfd
     , motion(parameters, mesh.cell_size())
     , state(motion.particles())
     , locator(mesh)
-    , collisions(parameters, mesh.cell_size())
+    , collisions(parameters, mesh.cell_size(), mesh.communicator())
     , comm(mesh.communicator())
   {
     const auto &pp = parameters.particles;

@@ -55,7 +55,7 @@ namespace dlmfd
     }
   } // namespace
 
-  CollisionModel::CollisionModel(const Parameters &p, const double h)
+  CollisionModel::CollisionModel(const Parameters &p, const double h, const MPI_Comm comm)
     : parameters(p.particles.collisions)
     , walls(p)
     , mu(1. / p.physics.reynolds)
@@ -64,7 +64,7 @@ namespace dlmfd
     , neighbours(p.geometry)
   {
     if (parameters.model == CollisionParameters::Model::soft_contact)
-      soft = std::make_unique<SoftContact>(p, h);
+      soft = std::make_unique<SoftContact>(p, h, comm);
   }
 
   CollisionModel::~CollisionModel() = default;

@@ -8,8 +8,13 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <numeric>
 
 namespace dlmfd
 {
@@ -21,8 +26,9 @@ namespace dlmfd
     double moment(const Tensor<1, 2> &r, const Tensor<1, 2> &F) { return r[0] * F[1] - r[1] * F[0]; }
   } // namespace
 
-  SoftContact::SoftContact(const Parameters &p, const double h)
+  SoftContact::SoftContact(const Parameters &p, const double h, const MPI_Comm comm)
     : parameters(p.particles.collisions)
+    , comm(comm)
     , walls(p)
     , h(h)
     , mu(1. / p.physics.reynolds)
@@ -77,9 +83,6 @@ namespace dlmfd
     if (contact_force.size() == N)
       in_fluid_step.swap(contact_force);
     contact_force.assign(N, {{0., 0., 0.}});
-    auto carried = [&](const unsigned int p) {
-      return in_fluid_step[p][0] != 0. || in_fluid_step[p][1] != 0. || in_fluid_step[p][2] != 0.;
-    };
     // a particle moves less than a cell per step (ParticleMotion::move): two cells more
     // than the activation gap find every pair that can touch or be lubricated in the step
     double a_max = 0.;
@@ -87,27 +90,134 @@ namespace dlmfd
       a_max = std::max(a_max, P.radius);
     const auto found = candidates(particles, lubrication.reach(a_max) + 2. * h);
 
-    // the bodies that take part, numbered locally: the candidates' and those whose U* carries a contact force
-    std::map<unsigned int, unsigned int> local;
-    std::vector<unsigned int>            global;
-    auto add = [&](const unsigned int p) {
-      if (local.emplace(p, global.size()).second)
-        global.push_back(p);
-    };
-    for (const auto &c : found)
-      {
-        add(c.key.first);
-        if (c.key.second < wall_key)
-          add(c.key.second);
-      }
-    for (unsigned int p = 0; p < N; ++p)
-      if (carried(p))
-        add(p);
-    if (global.empty())
+    // the clusters: the bodies that candidates link (and those alone whose U* carries a contact
+    // force), each integrated as a system of its own, whatever rank does it
+    const auto clusters = find_clusters(found, in_fluid_step);
+    if (clusters.empty())
       {
         springs.clear();
         return;
       }
+    const auto              owner = share_out(clusters);
+    const unsigned int      rank  = Utilities::MPI::this_mpi_process(comm);
+    std::vector<BodyResult> results;
+    std::vector<Spring>     kept;
+    unsigned int            acting = 0;
+    for (unsigned int c = 0; c < clusters.size(); ++c)
+      if (owner[c] == rank)
+        acting += integrate(particles, found, clusters[c], old_velocity, old_angular_velocity, in_fluid_step, dt,
+                            results, kept);
+    if (Utilities::MPI::n_mpi_processes(comm) > 1)
+      {
+        results = gather(results);
+        kept    = gather(kept);
+        acting  = Utilities::MPI::sum(acting, comm);
+      }
+    n_contacts = acting;
+    springs.clear();
+    for (const auto &k : kept)
+      springs[{k.p, k.q}] = Tensor<1, 2>({k.xi[0], k.xi[1]});
+    for (const auto &r : results)
+      {
+        auto              &P = particles[r.particle];
+        const auto        &F = in_fluid_step[r.particle];
+        const double       M = density_ratio * P.area(), I = density_ratio * P.moment_of_inertia();
+        const Tensor<1, 2> U({r.U[0], r.U[1]});
+        force[r.particle] = {{F[0] + M * (U[0] - P.velocity[0]) / dt, F[1] + M * (U[1] - P.velocity[1]) / dt,
+                              F[2] + I * (r.omega - P.angular_velocity) / dt}};
+        contact_force[r.particle] = {{r.contact[0], r.contact[1], r.contact[2]}};
+        P.velocity                = U;
+        P.angular_velocity        = r.omega;
+        moved[r.particle]         = Tensor<1, 2>({r.moved[0], r.moved[1]});
+        turned[r.particle]        = r.turned;
+      }
+  }
+
+  std::vector<SoftContact::Cluster> SoftContact::find_clusters(const std::vector<Candidate>              &found,
+                                                               const std::vector<std::array<double, 3>> &carried) const
+  {
+    // union-find on the particles, the smaller index the root
+    std::vector<unsigned int> root(carried.size());
+    std::iota(root.begin(), root.end(), 0u);
+    std::function<unsigned int(unsigned int)> find = [&](const unsigned int p) {
+      return root[p] == p ? p : root[p] = find(root[p]);
+    };
+    std::vector<bool> member(carried.size(), false);
+    for (const auto &c : found)
+      {
+        member[c.key.first] = true;
+        if (c.key.second < wall_key)
+          {
+            member[c.key.second] = true;
+            const unsigned int a = find(c.key.first), b = find(c.key.second);
+            root[std::max(a, b)] = std::min(a, b);
+          }
+      }
+    for (unsigned int p = 0; p < carried.size(); ++p)
+      member[p] = member[p] || carried[p][0] != 0. || carried[p][1] != 0. || carried[p][2] != 0.;
+    std::map<unsigned int, unsigned int> of_root;
+    std::vector<Cluster>                 clusters;
+    for (unsigned int p = 0; p < carried.size(); ++p) // members in ascending order
+      if (member[p])
+        {
+          const auto [it, added] = of_root.emplace(find(p), clusters.size());
+          if (added)
+            clusters.emplace_back();
+          clusters[it->second].members.push_back(p);
+        }
+    for (unsigned int i = 0; i < found.size(); ++i)
+      clusters[of_root.at(find(found[i].key.first))].links.push_back(i);
+    return clusters;
+  }
+
+  std::vector<unsigned int> SoftContact::share_out(const std::vector<Cluster> &clusters) const
+  {
+    // the largest first, each to the rank with the least work so far (the lowest on a tie): the
+    // same on every rank; a cluster's work about its bodies and links
+    const unsigned int        n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    std::vector<unsigned int> order(clusters.size()), owner(clusters.size(), 0);
+    std::iota(order.begin(), order.end(), 0u);
+    auto work = [&](const unsigned int c) { return clusters[c].members.size() + clusters[c].links.size(); };
+    std::stable_sort(order.begin(), order.end(), [&](unsigned int a, unsigned int b) { return work(a) > work(b); });
+    std::vector<std::size_t> load(n_ranks, 0);
+    for (const unsigned int c : order)
+      {
+        const unsigned int r = std::min_element(load.begin(), load.end()) - load.begin();
+        owner[c]             = r;
+        load[r] += work(c);
+      }
+    return owner;
+  }
+
+  template <typename T>
+  std::vector<T> SoftContact::gather(const std::vector<T> &mine) const
+  {
+    std::vector<T> all;
+    for (const auto &part : Utilities::MPI::all_gather(comm, mine))
+      all.insert(all.end(), part.begin(), part.end());
+    return all;
+  }
+
+  unsigned int SoftContact::integrate(const std::vector<Particle> &particles, const std::vector<Candidate> &all_found,
+                                      const Cluster &cluster, const std::vector<Tensor<1, 2>> &old_velocity,
+                                      const std::vector<double>                &old_angular_velocity,
+                                      const std::vector<std::array<double, 3>> &in_fluid_step, const double dt,
+                                      std::vector<BodyResult> &results, std::vector<Spring> &kept) const
+  {
+    const std::vector<unsigned int>     &global = cluster.members;
+    std::map<unsigned int, unsigned int> local;
+    for (unsigned int b = 0; b < global.size(); ++b)
+      local[global[b]] = b;
+    std::vector<Candidate> found;
+    for (const unsigned int i : cluster.links)
+      found.push_back(all_found[i]);
+    // the cluster's contact memory
+    std::map<Key, Tensor<1, 2>> state;
+    for (const auto &c : found)
+      if (const auto s = springs.find(c.key); s != springs.end())
+        state.insert(*s);
+    unsigned int                       cluster_acting = 0;
+    std::vector<std::array<double, 3>> contact(global.size(), {{0., 0., 0.}});
     const unsigned int        n = global.size();
     std::vector<Body>         body(n);
     std::vector<Tensor<1, 2>> a_h(n), dX(n), half(n);
@@ -126,8 +236,8 @@ namespace dlmfd
     std::vector<std::pair<unsigned int, unsigned int>> ends(found.size());
     for (unsigned int i = 0; i < found.size(); ++i)
       {
-        const unsigned int p = local[found[i].key.first];
-        ends[i]              = {p, found[i].key.second >= wall_key ? p : local[found[i].key.second]};
+        const unsigned int p = local.at(found[i].key.first);
+        ends[i]              = {p, found[i].key.second >= wall_key ? p : local.at(found[i].key.second)};
       }
     // the sparsity of the sub-step system: each candidate couples its bodies' 3 + 3 velocities
     DynamicSparsityPattern dsp(3 * n, 3 * n);
@@ -242,8 +352,8 @@ namespace dlmfd
                 // U_k now and of U_{k+1} after the solve): a forward-Euler spring gains energy
                 // over a sticking contact (doc/verification.md section 11)
                 const Tensor<1, 2> v      = v_q - v_p;
-                const auto         old    = springs.find(c.key);
-                Tensor<1, 2>       spring = old == springs.end() ? Tensor<1, 2>() :
+                const auto         old    = state.find(c.key);
+                Tensor<1, 2>       spring = old == state.end() ? Tensor<1, 2>() :
                                                                    ContactLaw<2>::turn_into_tangent_plane(old->second, n);
                 spring += 0.5 * dt_s * (v - (v * n) * n);
                 const auto F = law.force(-gap, n, v, m_n, m_t, spring);
@@ -279,8 +389,8 @@ namespace dlmfd
                 arms.push_back({c.key, p, q, wall, n, l_p, l_q, Fq, eta});
               }
           }
-        n_contacts = acting;
-        springs.swap(touching);
+        cluster_acting = acting;
+        state.swap(touching);
 
         if (k == 0)
           solver.factorise(system, true);
@@ -300,16 +410,16 @@ namespace dlmfd
             const Tensor<1, 2> v = body[t.q].U + spin(body[t.q].omega, -t.l_q * t.n) -
                                    (t.wall ? walls.velocity[t.key.second - wall_key] :
                                              body[t.p].U + spin(body[t.p].omega, t.l_p * t.n));
-            springs[t.key] += 0.5 * dt_s * (v - (v * t.n) * t.n);
+            state[t.key] += 0.5 * dt_s * (v - (v * t.n) * t.n);
             const Tensor<1, 2> F = t.F_explicit - 0.5 * t.eta * (v * t.n) * t.n; // the dashpot's implicit half
             const double       w = dt_s / dt;
-            auto              &Fq = contact_force[global[t.q]];
+            auto              &Fq = contact[t.q];
             Fq[0] += w * F[0];
             Fq[1] += w * F[1];
             Fq[2] += w * moment(-t.l_q * t.n, F);
             if (!t.wall)
               {
-                auto &Fp = contact_force[global[t.p]];
+                auto &Fp = contact[t.p];
                 Fp[0] -= w * F[0];
                 Fp[1] -= w * F[1];
                 Fp[2] -= w * moment(t.l_p * t.n, F);
@@ -318,18 +428,11 @@ namespace dlmfd
       }
 
     for (unsigned int b = 0; b < n; ++b)
-      {
-        const unsigned int p = global[b];
-        auto              &P = particles[p];
-        const auto        &F = in_fluid_step[p];
-        force[p]  = {{F[0] + body[b].mass * (body[b].U[0] - P.velocity[0]) / dt,
-                      F[1] + body[b].mass * (body[b].U[1] - P.velocity[1]) / dt,
-                      F[2] + body[b].inertia * (body[b].omega - P.angular_velocity) / dt}};
-        P.velocity         = body[b].U;
-        P.angular_velocity = body[b].omega;
-        moved[p]           = dX[b];
-        turned[p]          = dtheta[b];
-      }
+      results.push_back({global[b], {body[b].U[0], body[b].U[1]}, body[b].omega, {dX[b][0], dX[b][1]}, dtheta[b],
+                         {contact[b][0], contact[b][1], contact[b][2]}});
+    for (const auto &[key, xi] : state)
+      kept.push_back({key.first, key.second, {xi[0], xi[1]}});
+    return cluster_acting;
   }
 
   void SoftContact::evaluate(const std::vector<Particle> &particles, std::vector<std::array<double, 3>> &force)

@@ -54,8 +54,9 @@ namespace dlmfd
   class CollisionModel
   {
   public:
-    /// @p h: the fluid cell size (the unit of the cut-offs).
-    CollisionModel(const Parameters &parameters, double h);
+    /// @p h: the fluid cell size (the unit of the cut-offs); @p comm: the
+    /// ranks that share the soft contact's sub-steps.
+    CollisionModel(const Parameters &parameters, double h, MPI_Comm comm = MPI_COMM_SELF);
     ~CollisionModel();
 
     bool enabled() const { return parameters.model != CollisionParameters::Model::none; }

@@ -40,6 +40,8 @@
 #include <dlmfd/particles/neighbour_list.h>
 #include <dlmfd/particles/particle.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <array>
 #include <map>
 #include <vector>
@@ -49,7 +51,9 @@ namespace dlmfd
   class SoftContact
   {
   public:
-    SoftContact(const Parameters &parameters, double h);
+    /// @p comm: the ranks that share out the clusters of the sub-steps
+    /// (every rank gets every result: the particles are known to all).
+    SoftContact(const Parameters &parameters, double h, MPI_Comm comm);
 
     /// The sub-steps of one fluid step of @p dt: U* (the particles'
     /// velocities) becomes U^{n+1}, and displacement()/rotation() the move
@@ -86,6 +90,46 @@ namespace dlmfd
     };
     std::vector<Candidate> candidates(const std::vector<Particle> &particles, double reach);
 
+    /// A cluster: particles (ascending) that candidates link, and those candidates (indices into
+    /// the step's list); a particle alone whose U* carries a contact force is one too.
+    struct Cluster
+    {
+      std::vector<unsigned int> members, links;
+    };
+    std::vector<Cluster> find_clusters(const std::vector<Candidate>              &found,
+                                       const std::vector<std::array<double, 3>> &carried) const;
+    /// The rank that integrates each cluster: the largest first, to the least loaded rank.
+    std::vector<unsigned int> share_out(const std::vector<Cluster> &clusters) const;
+    /// What a cluster's sub-steps give one body, and a contact's tangential spring, as every rank gets them.
+    struct BodyResult
+    {
+      unsigned int particle;
+      double       U[2], omega, moved[2], turned, contact[3];
+      template <class Archive>
+      void serialize(Archive &ar, const unsigned int)
+      {
+        ar &particle &U &omega &moved &turned &contact;
+      }
+    };
+    struct Spring
+    {
+      unsigned int p, q;
+      double       xi[2];
+      template <class Archive>
+      void serialize(Archive &ar, const unsigned int)
+      {
+        ar &p &q &xi;
+      }
+    };
+    template <typename T>
+    std::vector<T> gather(const std::vector<T> &mine) const;
+    /// The sub-steps of one cluster, with its own system; returns the forces acting in its last sub-step.
+    unsigned int integrate(const std::vector<Particle> &particles, const std::vector<Candidate> &found,
+                           const Cluster &cluster, const std::vector<Tensor<1, 2>> &old_velocity,
+                           const std::vector<double> &old_angular_velocity,
+                           const std::vector<std::array<double, 3>> &in_fluid_step, double dt,
+                           std::vector<BodyResult> &results, std::vector<Spring> &kept) const;
+
     /// A body of the sub-step: its inertia and its velocity of the sub-step.
     struct Body
     {
@@ -95,6 +139,7 @@ namespace dlmfd
     };
 
     CollisionParameters      parameters;
+    MPI_Comm                 comm;
     BoxWalls                 walls;
     double                   h, mu, density_ratio, time_step;
     ContactLaw<2>            law;
