@@ -47,6 +47,20 @@ namespace dlmfd
     return std::max(1u, static_cast<unsigned int>(std::ceil(parameters.substeps_per_contact * dt / T_c - 1e-12)));
   }
 
+  SoftContact::Geometry SoftContact::geometry(const Candidate &c, const Tensor<1, 2> &shift_p,
+                                              const Tensor<1, 2> &shift_q, const double a_p, const double a_q)
+  {
+    if (c.key.second >= wall_key)
+      {
+        const Tensor<1, 2> n = BoxWalls::normal(c.key.second - wall_key);
+        return {n, c.separation * n + shift_q * n - a_q, std::numeric_limits<double>::infinity(), a_q};
+      }
+    const Tensor<1, 2> s       = c.separation + shift_q - shift_p;
+    const double       gap     = s.norm() - a_p - a_q;
+    const double       stretch = 1. + gap / (a_p + a_q); // the arms add up to the centre distance
+    return {s / s.norm(), gap, stretch * a_p, stretch * a_q};
+  }
+
   std::vector<SoftContact::Candidate> SoftContact::candidates(const std::vector<Particle> &particles,
                                                               const double reach)
   {
@@ -297,26 +311,8 @@ namespace dlmfd
             const bool         wall = c.key.second >= wall_key;
             const auto [p, q]       = ends[i_c];
             // the body p's forces go to its rows; for a wall the particle is q, the wall p
-            Tensor<1, 2> s, n;
-            double       gap, l_p, l_q;
-            const Body  &Q = body[q];
-            if (wall)
-              {
-                const unsigned int side = c.key.second - wall_key;
-                n   = BoxWalls::normal(side);
-                gap = c.separation * n + half[q] * n - Q.radius; // the distance from the wall
-                l_p = std::numeric_limits<double>::infinity();
-                l_q = Q.radius;
-              }
-            else
-              {
-                s   = c.separation + half[q] - half[p];
-                n   = s / s.norm();
-                gap = s.norm() - body[p].radius - Q.radius;
-                const double stretch = 1. + gap / (body[p].radius + Q.radius);
-                l_p                  = stretch * body[p].radius;
-                l_q                  = stretch * Q.radius;
-              }
+            const Body &Q                  = body[q];
+            const auto [n, gap, l_p, l_q] = geometry(c, half[p], half[q], body[p].radius, Q.radius);
             const Tensor<1, 2> V_wall = wall ? walls.velocity[c.key.second - wall_key] : Tensor<1, 2>();
 
             // the lubrication correction, implicit: F = -R (V - V_wall)
@@ -448,23 +444,7 @@ namespace dlmfd
         const bool         wall = c.key.second >= wall_key;
         const unsigned int p = c.key.first, q = wall ? p : c.key.second;
         const Particle    &Q = particles[q];
-        Tensor<1, 2>       n;
-        double             gap, l_p, l_q;
-        if (wall)
-          {
-            n   = BoxWalls::normal(c.key.second - wall_key);
-            gap = c.separation * n - Q.radius;
-            l_p = std::numeric_limits<double>::infinity();
-            l_q = Q.radius;
-          }
-        else
-          {
-            n                    = c.separation / c.separation.norm();
-            gap                  = c.separation.norm() - particles[p].radius - Q.radius;
-            const double stretch = 1. + gap / (particles[p].radius + Q.radius);
-            l_p                  = stretch * particles[p].radius;
-            l_q                  = stretch * Q.radius;
-          }
+        const auto [n, gap, l_p, l_q] = geometry(c, Tensor<1, 2>(), Tensor<1, 2>(), particles[p].radius, Q.radius);
         const Tensor<1, 2> V_wall = wall ? walls.velocity[c.key.second - wall_key] : Tensor<1, 2>();
         const auto coefficients = wall ? lubrication.wall(Q.radius, gap) : lubrication.pair(particles[p].radius, Q.radius, gap);
         const auto R = CollisionModel::thin_gap_resistance(l_p, l_q, n, coefficients.squeeze, coefficients.shear);

@@ -89,6 +89,16 @@ namespace dlmfd
       Tensor<1, 2> separation; // X_q - X_p at X^n (pairs: the shortest way round); walls: distance x normal
     };
     std::vector<Candidate> candidates(const std::vector<Particle> &particles, double reach);
+    /// A candidate's contact geometry with the bodies moved by @p shift_p, @p shift_q from X^n
+    /// (a wall: the particle is q): n from p (or the wall) towards q, the surface gap, and the
+    /// moment arms from the centres to the contact point (a wall's: infinite).
+    struct Geometry
+    {
+      Tensor<1, 2> n;
+      double       gap, l_p, l_q;
+    };
+    static Geometry geometry(const Candidate &c, const Tensor<1, 2> &shift_p, const Tensor<1, 2> &shift_q,
+                             double a_p, double a_q);
 
     /// A cluster: particles (ascending) that candidates link, and those candidates (indices into
     /// the step's list); a particle alone whose U* carries a contact force is one too.
