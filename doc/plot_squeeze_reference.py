@@ -13,7 +13,8 @@ ref_file = os.path.join(here, "..", "..", "shared", "reference", "two_cylinders_
 ref = [(float(r["g_over_a"]), float(r["F_over_mu_U"])) for r in csv.DictReader(open(ref_file))] \
     if os.path.exists(ref_file) else []
 fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.4))
-files = sorted(glob.glob(os.path.join(here, "data", "squeeze32_*_n*.csv")))
+# the runs at the calibration's Re = 0.1 (the time-step study: plot_resolved_splitting.py)
+files = sorted(glob.glob(os.path.join(here, "data", "squeeze32_*_n*_Re0.1_dt*.csv")))
 for i, f in enumerate(files):
     model, n, Re, dt = re.search(r"squeeze32_(.+)_n(\d+)_Re([0-9.e-]+)_dt([0-9.e-]+)\.csv", f).groups()
     rows = [r for r in csv.DictReader(open(f)) if float(r["gap_over_a"]) < 3.2]
