@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """e/e_dry of a cylinder thrown at a wall against the Stokes number (bench/wall_rebound,
-doc/data/wall_rebound_n<cells>.csv), beside the fit for spheres exp(-35/St) (Legendre et al.
+doc/data/wall_rebound_n<cells>[_<tag>].csv: the tag names a variant, e.g. resolved_only), beside the fit for spheres exp(-35/St) (Legendre et al.
 2006)."""
 import csv, glob, math, os, re
 import matplotlib
@@ -10,10 +10,11 @@ import matplotlib.pyplot as plt
 here = os.path.dirname(os.path.abspath(__file__))
 fig, ax = plt.subplots(figsize=(6, 4.2))
 for i, f in enumerate(sorted(glob.glob(os.path.join(here, "data", "wall_rebound_n*.csv")))):
-    n = int(re.search(r"_n(\d+)\.csv", f).group(1))
+    n, tag = re.search(r"_n(\d+)(_[a-z_]+)?\.csv", f).groups()
     rows = list(csv.DictReader(open(f)))
+    what = "soft contact" + (", " + tag[1:].replace("_", " ") if tag else "")
     ax.semilogx([float(r["St"]) for r in rows], [float(r["e_over_e_dry"]) for r in rows], "o-", color=f"C{i}",
-                label=f"dlmfd, soft contact, h = a/{n // 2}")
+                label=f"dlmfd, {what}, h = a/{int(n) // 2}")
 St = [10 ** (k / 20) for k in range(0, 81)]
 ax.semilogx(St, [math.exp(-35 / s) for s in St], "k--", lw=0.8, label="spheres: exp(-35/St) (Legendre et al. 2006)")
 ax.set_xlabel("St = rho_r Re_p / 9")
