@@ -163,8 +163,9 @@ namespace dlmfd
     bodies.blocks  = &rigid_blocks;
     rigid_motions.apply_transpose(rigid->multiplier(), R_lambda);
     motion.particle_equations(step, dt, R_lambda, T_integral, T_moment, bodies.mass_over_dt, bodies.rhs);
-    if (const auto *contact = collisions.fluid_step_force()) // soft contact: the last step's contact force
-      for (unsigned int p = 0; p < contact->size() && contact->size() == state.size(); ++p)
+    // soft contact: the last step's contact force (none before the first step)
+    if (const auto *contact = collisions.fluid_step_force(); contact && contact->size() == state.size())
+      for (unsigned int p = 0; p < state.size(); ++p)
         for (unsigned int k = 0; k < 3; ++k)
           bodies.rhs(3 * p + k) += (*contact)[p][k];
     rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
