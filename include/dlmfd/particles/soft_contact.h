@@ -25,9 +25,8 @@
 // - F_c^{n-1}/M): a particle resting on others or on a wall would otherwise
 // carry its weight into the fluid in every multiplier step, the coupled
 // fluid and particle accelerating together under gravity before the contact
-// stops the particle alone. That fluid momentum, spread unevenly through a
-// bed, drives a creeping flow that never lets the bed rest (doc/verification.md
-// section 11). The lubrication correction stays in the sub-steps alone: its
+// stops the particle alone, and the fluid keeps that momentum. The
+// lubrication correction stays in the sub-steps alone: its
 // resistance is stiff (R dt / M >> 1 near contact), and an explicit copy of it
 // in the multiplier step would throw the fluid about.
 #pragma once
