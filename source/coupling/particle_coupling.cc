@@ -55,6 +55,7 @@ namespace dlmfd
         temperature_disk = std::make_unique<LagrangianMesh<2, 2>>(state, sampling, mesh.cell_size(), 1);
       }
 
+    collisions.check_particles(state);
     update_geometry();
   }
 

@@ -69,6 +69,12 @@ namespace dlmfd
 
   CollisionModel::~CollisionModel() = default;
 
+  void CollisionModel::check_particles(const std::vector<Particle> &particles) const
+  {
+    if (soft)
+      soft->check_particles(particles);
+  }
+
   const std::vector<Tensor<1, 2>> *CollisionModel::displacement() const
   {
     return soft ? &soft->displacement() : nullptr;

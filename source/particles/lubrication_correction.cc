@@ -23,16 +23,21 @@ namespace dlmfd
         if (line.empty())
           continue;
         std::istringstream row(line);
-        std::string        geometry, a, gap, value;
+        std::string        geometry, a, pi, gap, value;
         std::getline(row, geometry, ',');
         std::getline(row, a, ',');
+        std::getline(row, pi, ',');
         std::getline(row, gap, ',');
         std::getline(row, value, ',');
-        curves[geometry][std::stod(a)].emplace_back(std::stod(gap), std::stod(value));
+        AssertThrow(!value.empty() && std::stod(pi) > 0.,
+                    ExcMessage("resolved lubrication table: <" + line +
+                               "> is not geometry,a_over_h,pi,gap_over_h,resistance with pi > 0"));
+        curves[geometry][std::stod(a)][std::stod(pi)].emplace_back(std::stod(gap), std::stod(value));
       }
     for (auto &[geometry, by_radius] : curves)
-      for (auto &[a, curve] : by_radius)
-        std::sort(curve.begin(), curve.end());
+      for (auto &[a, by_pi] : by_radius)
+        for (auto &[pi, curve] : by_pi)
+          std::sort(curve.begin(), curve.end());
     AssertThrow(!curves.empty(), ExcMessage("the resolved lubrication table is empty"));
   }
 
@@ -53,7 +58,45 @@ namespace dlmfd
     }
   } // namespace
 
-  double ResolvedResistance::operator()(const std::string &geometry, const double a_over_h,
+  std::vector<double> ResolvedResistance::pi_columns(const std::string &geometry, const double a_over_h) const
+  {
+    std::vector<double> columns;
+    if (const auto g = curves.find(geometry); g != curves.end())
+      for (const auto &[a, by_pi] : g->second)
+        if (std::abs(a - a_over_h) <= 1e-12 * a_over_h)
+          for (const auto &column : by_pi)
+            columns.push_back(column.first);
+    return columns;
+  }
+
+  double ResolvedResistance::at_radius(const std::string &geometry, const ByPi &columns, const double pi,
+                                       const double gap_over_h) const
+  {
+    auto check = [&](const Curve &curve) {
+      if (gap_over_h > curve.back().first * (1. + 1e-9))
+        {
+          char m[400];
+          std::snprintf(m, sizeof(m),
+                        "collision model = soft contact: the lubrication correction is calibrated for gaps up to "
+                        "%.3g cells, this case needs %.3g (%s); run bench/lubrication_calibration for it "
+                        "(--radii-in-cells, --largest-gap), or set particles/collisions/lubrication activation gap = 0",
+                        curve.back().first, gap_over_h, geometry.c_str());
+          throw InputError(m);
+        }
+      return interpolate(curve, gap_over_h);
+    };
+    // linear in log Pi between the columns around it, the nearest column outside them
+    const auto upper = columns.lower_bound(pi);
+    if (upper == columns.begin())
+      return check(upper->second);
+    if (upper == columns.end())
+      return check(columns.rbegin()->second);
+    const auto   lower = std::prev(upper);
+    const double w     = std::log(pi / lower->first) / std::log(upper->first / lower->first);
+    return (1. - w) * check(lower->second) + w * check(upper->second);
+  }
+
+  double ResolvedResistance::operator()(const std::string &geometry, const double a_over_h, const double pi,
                                         const double gap_over_h) const
   {
     const auto g = curves.find(geometry);
@@ -77,22 +120,22 @@ namespace dlmfd
       --upper;
     const bool on_a_radius = std::abs(upper->first - a_over_h) <= 1e-12 * a_over_h;
     const auto lower       = upper == by_radius.begin() || on_a_radius ? upper : std::prev(upper);
-    for (const auto *curve : {&lower->second, &upper->second})
-      if (gap_over_h > curve->back().first * (1. + 1e-9))
-        fail(("gaps up to " + std::to_string(curve->back().first) + " cells").c_str(), gap_over_h);
     if (lower == upper)
-      return interpolate(upper->second, gap_over_h);
+      return at_radius(geometry, upper->second, pi, gap_over_h);
     const double w = (a_over_h - lower->first) / (upper->first - lower->first);
-    return (1. - w) * interpolate(lower->second, gap_over_h) + w * interpolate(upper->second, gap_over_h);
+    return (1. - w) * at_radius(geometry, lower->second, pi, gap_over_h) +
+           w * at_radius(geometry, upper->second, pi, gap_over_h);
   }
 
   LubricationCorrection::LubricationCorrection(const CollisionParameters &parameters, const double h,
-                                               const double mu, const ResolvedResistance &resolved)
+                                               const double mu, const double dt, const ResolvedResistance &resolved)
     : resolved(resolved)
     , h(h)
     , mu(mu)
     , activation(parameters.lubrication_activation)
     , epsilon_r(parameters.roughness_gap)
+    , nu_dt_over_h2(mu * dt / (h * h))
+    , dt_over_h(dt / h)
   {}
 
   double LubricationCorrection::squeeze_form(const double R, const double gap, const double kappa)
@@ -106,6 +149,7 @@ namespace dlmfd
   }
 
   LubricationCorrection::Coefficients LubricationCorrection::correction(const double R, const double gap,
+                                                                        const Motion      &motion,
                                                                         const std::string &normal,
                                                                         const double kappa, const double a_eq,
                                                                         const double a_small) const
@@ -116,8 +160,9 @@ namespace dlmfd
     if (!(g < g_a))
       return c;
     // the wall's sliding of a cylinder of the same size, F_t = 2 c_s U: its table is 2 C_s
-    auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", a_eq / h, s / h); };
-    auto C_n = [&](const double s) { return resolved(normal, a_eq / h, s / h); };
+    const double pi_n = pi(motion.closing), pi_s = pi(motion.sliding);
+    auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", a_eq / h, pi_s, s / h); };
+    auto C_n = [&](const double s) { return resolved(normal, a_eq / h, pi_n, s / h); };
     c.squeeze = mu * ((squeeze_form(R, g, kappa) - squeeze_form(R, g_a, kappa)) - (C_n(g) - C_n(g_a)));
     c.shear   = mu * ((shear_form(R, g) - shear_form(R, g_a)) - (C_s(g) - C_s(g_a)));
     // where the resolved part rises faster than the thin-gap form (its noise as the bodies
@@ -128,15 +173,23 @@ namespace dlmfd
   }
 
   LubricationCorrection::Coefficients LubricationCorrection::pair(const double a_p, const double a_q,
-                                                                  const double gap) const
+                                                                  const double gap, const Motion &motion) const
   {
     const double R = a_p * a_q / (a_p + a_q);
-    return correction(R, gap, "pair_normal", pair_next_order, 2. * R, std::min(a_p, a_q));
+    return correction(R, gap, motion, "pair_normal", pair_next_order, 2. * R, std::min(a_p, a_q));
   }
 
-  LubricationCorrection::Coefficients LubricationCorrection::wall(const double a, const double gap) const
+  LubricationCorrection::Coefficients LubricationCorrection::wall(const double a, const double gap,
+                                                                  const Motion &motion) const
   {
-    return correction(a, gap, "wall_normal", wall_next_order, a, a);
+    return correction(a, gap, motion, "wall_normal", wall_next_order, a, a);
+  }
+
+  void LubricationCorrection::check_radius(const double a) const
+  {
+    if (activation > 0.)
+      for (const char *geometry : {"pair_normal", "wall_normal", "wall_tangential"})
+        resolved(geometry, a / h, 0., activation * a / h);
   }
 
   double LubricationCorrection::reach(const double a_max) const { return activation * a_max; }

@@ -36,7 +36,7 @@ namespace dlmfd
     , time_step(p.time.time_step)
     , law(parameters.restitution_coefficient, parameters.contact_duration * p.time.time_step,
           parameters.friction_coefficient)
-    , lubrication(parameters, h, mu)
+    , lubrication(parameters, h, mu, p.time.time_step)
     , neighbours(p.geometry)
   {}
 
@@ -59,6 +59,16 @@ namespace dlmfd
     const double       gap     = s.norm() - a_p - a_q;
     const double       stretch = 1. + gap / (a_p + a_q); // the arms add up to the centre distance
     return {s / s.norm(), gap, stretch * a_p, stretch * a_q};
+  }
+
+  LubricationCorrection::Motion SoftContact::relative_motion(const Geometry &g, const bool wall,
+                                                            const Tensor<1, 2> &U_p, const double omega_p,
+                                                            const Tensor<1, 2> &U_q, const double omega_q)
+  {
+    const Tensor<1, 2> v_p = wall ? U_p : U_p + spin(omega_p, g.l_p * g.n);
+    const Tensor<1, 2> v   = U_q + spin(omega_q, -g.l_q * g.n) - v_p;
+    const double       v_n = v * g.n;
+    return {-v_n, (v - v_n * g.n).norm()};
   }
 
   std::vector<SoftContact::Candidate> SoftContact::candidates(const std::vector<Particle> &particles,
@@ -315,9 +325,14 @@ namespace dlmfd
             const auto [n, gap, l_p, l_q] = geometry(c, half[p], half[q], body[p].radius, Q.radius);
             const Tensor<1, 2> V_wall = wall ? walls.velocity[c.key.second - wall_key] : Tensor<1, 2>();
 
-            // the lubrication correction, implicit: F = -R (V - V_wall)
-            const auto coefficients = wall ? lubrication.wall(Q.radius, gap) :
-                                             lubrication.pair(body[p].radius, Q.radius, gap);
+            // the lubrication correction, implicit: F = -R (V - V_wall), at the Pi of the
+            // bodies' motion at the start of the step (what the fluid step resolved)
+            const auto motion = relative_motion({n, gap, l_p, l_q}, wall,
+                                                wall ? V_wall : old_velocity[global[p]],
+                                                wall ? 0. : old_angular_velocity[global[p]],
+                                                old_velocity[global[q]], old_angular_velocity[global[q]]);
+            const auto coefficients = wall ? lubrication.wall(Q.radius, gap, motion) :
+                                             lubrication.pair(body[p].radius, Q.radius, gap, motion);
             if (coefficients.squeeze > 0. || coefficients.shear > 0.)
               {
                 ++acting;
@@ -431,6 +446,13 @@ namespace dlmfd
     return cluster_acting;
   }
 
+  void SoftContact::check_particles(const std::vector<Particle> &particles) const
+  {
+    // a pair's calibration radius lies between its two radii, so each radius alone decides
+    for (const auto &P : particles)
+      lubrication.check_radius(P.radius);
+  }
+
   void SoftContact::evaluate(const std::vector<Particle> &particles, std::vector<std::array<double, 3>> &force)
   {
     const unsigned int N = particles.size();
@@ -446,7 +468,11 @@ namespace dlmfd
         const Particle    &Q = particles[q];
         const auto [n, gap, l_p, l_q] = geometry(c, Tensor<1, 2>(), Tensor<1, 2>(), particles[p].radius, Q.radius);
         const Tensor<1, 2> V_wall = wall ? walls.velocity[c.key.second - wall_key] : Tensor<1, 2>();
-        const auto coefficients = wall ? lubrication.wall(Q.radius, gap) : lubrication.pair(particles[p].radius, Q.radius, gap);
+        const auto motion       = relative_motion({n, gap, l_p, l_q}, wall, wall ? V_wall : particles[p].velocity,
+                                                wall ? 0. : particles[p].angular_velocity, Q.velocity,
+                                                Q.angular_velocity);
+        const auto coefficients = wall ? lubrication.wall(Q.radius, gap, motion) :
+                                         lubrication.pair(particles[p].radius, Q.radius, gap, motion);
         const auto R = CollisionModel::thin_gap_resistance(l_p, l_q, n, coefficients.squeeze, coefficients.shear);
         std::array<double, 6> V{};
         if (wall)

@@ -324,18 +324,20 @@ TEST(SoftContact, OverlapBeyondTheContactLimitNamesThePairAndTheRemedy)
 
 namespace
 {
-  /// A resolved resistance that follows a/h-independent curves: C(g) = 10 h/(g + h) (normal) and 2 (flat).
-  std::string synthetic_table()
+  /// A resolved resistance that follows a/h-independent curves: C(g) = 10 h/(g + h) (normal) and 2 (flat)
+  /// at Pi = 0.01, and (if @p two_columns) twice that at Pi = 1.
+  std::string synthetic_table(const bool two_columns = false)
   {
-    std::string csv = "geometry,a_over_h,gap_over_h,resistance\n";
+    std::string csv = "geometry,a_over_h,pi,gap_over_h,resistance\n";
     for (const std::string g : {"pair_normal", "wall_normal", "wall_tangential"})
       for (const int m : {4, 16})
-        for (int i = 0; i <= 60; ++i)
-          {
-            const double s = 0.05 + 0.1 * i;
-            csv += g + "," + std::to_string(m) + "," + std::to_string(s) + "," +
-                   std::to_string(g == "wall_tangential" ? 2. : 10. / (s + 1.)) + "\n";
-          }
+        for (const double pi : two_columns ? std::vector<double>{0.01, 1.} : std::vector<double>{0.01})
+          for (int i = 0; i <= 60; ++i)
+            {
+              const double s = 0.05 + 0.1 * i;
+              csv += g + "," + std::to_string(m) + "," + std::to_string(pi) + "," + std::to_string(s) + "," +
+                     std::to_string((pi > 0.1 ? 2. : 1.) * (g == "wall_tangential" ? 2. : 10. / (s + 1.))) + "\n";
+            }
     return csv;
   }
 } // namespace
@@ -347,13 +349,14 @@ TEST(LubricationCorrection, ContinuousAtActivationBoundedAtRoughness)
   c.roughness_gap          = 5e-3;
   const double             h = 1. / 16, mu = 0.1, a = 0.5;
   const ResolvedResistance table(synthetic_table());
-  const LubricationCorrection lubrication(c, h, mu, table);
+  const LubricationCorrection lubrication(c, h, mu, 0.01, table);
+  const LubricationCorrection::Motion still;
   const double g_a = 2. * h;
   const double kappa = LubricationCorrection::pair_next_order;
-  EXPECT_EQ(lubrication.pair(a, a, g_a).squeeze, 0.);
-  EXPECT_EQ(lubrication.wall(a, g_a * 1.01).shear, 0.);
+  EXPECT_EQ(lubrication.pair(a, a, g_a, still).squeeze, 0.);
+  EXPECT_EQ(lubrication.wall(a, g_a * 1.01, still).shear, 0.);
   // just below g_a: small (continuous)
-  const auto just = lubrication.pair(a, a, g_a * (1 - 1e-8));
+  const auto just = lubrication.pair(a, a, g_a * (1 - 1e-8), still);
   EXPECT_LT(just.squeeze, 1e-5);
   // below: [S(g) - S(g_a)] - [C(g) - C(g_a)], S the thin-gap form at R = a/2 with its next order
   const double g = 0.3 * h;
@@ -362,28 +365,31 @@ TEST(LubricationCorrection, ContinuousAtActivationBoundedAtRoughness)
   // the table is linear between its gaps 0.05 + 0.1 i (to 6 digits)
   auto         tabulated = [](const double s) { return std::stod(std::to_string(10. / (s + 1.))); };
   const double C = 0.5 * (tabulated(0.25) + tabulated(0.35)) - 0.5 * (tabulated(1.95) + tabulated(2.05));
-  EXPECT_NEAR(lubrication.pair(a, a, g).squeeze, mu * (S - C), 1e-9 * mu * S);
-  EXPECT_NEAR(lubrication.pair(a, a, g).shear,
+  EXPECT_NEAR(lubrication.pair(a, a, g, still).squeeze, mu * (S - C), 1e-9 * mu * S);
+  EXPECT_NEAR(lubrication.pair(a, a, g, still).shear,
               mu * (LubricationCorrection::shear_form(a / 2, g) - LubricationCorrection::shear_form(a / 2, g_a)),
               1e-9);
   // bounded: below epsilon_r a, and in contact, the value at epsilon_r a
-  const auto frozen = lubrication.pair(a, a, 5e-3 * a);
-  EXPECT_EQ(lubrication.pair(a, a, 1e-6).squeeze, frozen.squeeze);
-  EXPECT_EQ(lubrication.pair(a, a, -0.01).squeeze, frozen.squeeze);
-  EXPECT_GT(frozen.squeeze, lubrication.pair(a, a, 0.01).squeeze);
+  const auto frozen = lubrication.pair(a, a, 5e-3 * a, still);
+  EXPECT_EQ(lubrication.pair(a, a, 1e-6, still).squeeze, frozen.squeeze);
+  EXPECT_EQ(lubrication.pair(a, a, -0.01, still).squeeze, frozen.squeeze);
+  EXPECT_GT(frozen.squeeze, lubrication.pair(a, a, 0.01, still).squeeze);
   // the thin-gap forms of the reference, and the next-order terms: two equal cylinders 3 pi
   // (a/g)^{3/2} + 16.1 (a/g)^{1/2} per unit mu U at +-U (closing speed 2U), the wall 21/20 g/a
   EXPECT_NEAR(LubricationCorrection::squeeze_form(a, 1e-3), 3 * std::sqrt(2.) * M_PI * std::pow(a / 1e-3, 1.5), 1e-6);
   EXPECT_NEAR(2. * LubricationCorrection::squeeze_form(a / 2, 0.01, kappa),
               3 * M_PI * std::pow(a / 0.01, 1.5) + 16.1 * std::pow(a / 0.01, 0.5), 1e-9);
+  // at the start: a radius outside the table (1.6 cells) stops, one inside does not
+  EXPECT_THROW(lubrication.check_radius(0.1), InputError);
+  EXPECT_NO_THROW(lubrication.check_radius(a));
   // a radius or a gap outside the table names the remedy
   for (const auto &[radius, activation] : {std::make_pair(0.1, 0.25), std::make_pair(0.5, 1.)})
     {
       c.lubrication_activation = activation;
-      const LubricationCorrection outside(c, h, mu, table);
+      const LubricationCorrection outside(c, h, mu, 0.01, table);
       try
         {
-          outside.pair(radius, radius, 0.01); // 1.6 cells; a gap of 8 cells
+          outside.pair(radius, radius, 0.01, still); // 1.6 cells; a gap of 8 cells
           FAIL() << "no error";
         }
       catch (const InputError &e)
@@ -391,4 +397,48 @@ TEST(LubricationCorrection, ContinuousAtActivationBoundedAtRoughness)
           EXPECT_NE(std::string(e.what()).find("bench/lubrication_calibration"), std::string::npos) << e.what();
         }
     }
+}
+
+TEST(LubricationCorrection, ResolvedPartIsLookedUpAtTheRunsPi)
+{
+  // Pi = nu V dt^2/h^3: h = 1/16, nu = 0.1, dt = 0.01 give Pi = 0.04096 V
+  CollisionParameters c;
+  c.lubrication_activation = 0.25;
+  c.roughness_gap          = 5e-3;
+  const double             h = 1. / 16, mu = 0.1, dt = 0.01, a = 0.5;
+  const ResolvedResistance table(synthetic_table(true));
+  EXPECT_EQ(table.pi_columns("pair_normal", 4), (std::vector<double>{0.01, 1.}));
+  EXPECT_TRUE(table.pi_columns("pair_normal", 5).empty());
+  // between the columns linear in log Pi: at Pi = 0.1, half-way; beyond them the nearest
+  const double C_low = 10. / 1.25, C_high = 20. / 1.25; // at a quarter of a cell, by the table's linear rows
+  EXPECT_NEAR(table("pair_normal", 8, 0.1, 0.25), 0.5 * (C_low + C_high), 1e-5);
+  EXPECT_NEAR(table("pair_normal", 8, 1e-5, 0.25), C_low, 1e-5);
+  EXPECT_NEAR(table("pair_normal", 8, 100., 0.25), C_high, 1e-5);
+  EXPECT_NEAR(table("wall_tangential", 16, 0.1, 1.), 3., 1e-5);   // half-way from 2 to 4
+  EXPECT_NEAR(table("wall_tangential", 16, std::sqrt(0.1), 1.), 3.5, 1e-5); // three quarters
+  // the correction takes Pi from each speed: closing for the squeeze, sliding for the shear
+  const LubricationCorrection lubrication(c, h, mu, dt, table);
+  EXPECT_NEAR(lubrication.pi(0.1 / 0.04096), 0.1, 1e-12);
+  const double g = 0.3 * h, g_a = 2. * h;
+  const double S = LubricationCorrection::squeeze_form(a / 2, g, LubricationCorrection::pair_next_order) -
+                   LubricationCorrection::squeeze_form(a / 2, g_a, LubricationCorrection::pair_next_order);
+  auto C = [&](const double pi) {
+    return table("pair_normal", 8, pi, g / h) - table("pair_normal", 8, pi, g_a / h);
+  };
+  for (const double V : {0., 0.01 / 0.04096, 0.1 / 0.04096, 30.})
+    {
+      const auto at = lubrication.pair(a, a, g, {V, 0.});
+      EXPECT_NEAR(at.squeeze, mu * (S - C(lubrication.pi(V))), 1e-9 * mu * S) << V;
+      // the shear of a flat resistance has no resolved change below g_a at any Pi
+      EXPECT_NEAR(at.shear,
+                  mu * (LubricationCorrection::shear_form(a / 2, g) - LubricationCorrection::shear_form(a / 2, g_a)),
+                  1e-9);
+    }
+  // an opening pair uses |V|
+  EXPECT_EQ(lubrication.pair(a, a, g, {-0.2, 0.}).squeeze, lubrication.pair(a, a, g, {0.2, 0.}).squeeze);
+  // the resolved part grows with Pi here, so the correction falls
+  EXPECT_GT(lubrication.pair(a, a, g, {0., 0.}).squeeze, lubrication.pair(a, a, g, {30., 0.}).squeeze);
+  // a row without its Pi is an error that names the form
+  EXPECT_THROW(ResolvedResistance("geometry,a_over_h,gap_over_h,resistance\npair_normal,4,0.05,1.0\n"),
+               std::exception);
 }

@@ -94,6 +94,9 @@ namespace dlmfd
     /// overlap limit (at all where no forces act: collision model = none,
     /// or particles that do not move freely, @p forces_act = false).
     void check_overlap(const std::vector<Particle> &particles, double time, bool forces_act);
+    /// At the start: throws InputError if the model cannot serve these particles
+    /// (soft contact: a radius outside the lubrication calibration), before a pair comes near.
+    void check_particles(const std::vector<Particle> &particles) const;
 
     // The pieces, for the tests. Velocities are V = (U_x, U_y, omega) per
     // body; forces (F_x, F_y, torque) likewise.

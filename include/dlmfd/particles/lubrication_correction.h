@@ -20,8 +20,18 @@
 // which the thin-gap forms describe independently of the box. The
 // correction is 0 at g_a (continuous) and bounded (it takes its value at
 // epsilon_r below it), so no pair can lock and the contact model takes over
-// at g = 0. The resolved force also depends on the time step, so the
-// correction is exact at the calibration's (Re, dt) only (doc/method.md).
+// at g = 0.
+//
+// The resolved near-contact force depends on the fractional step through
+// Pi = nu V dt^2 / h^3 = (nu dt/h^2)(V dt/h), the viscous spreading and the
+// motion of a step (doc/verification.md section 11: at h = a/8 and g = a/4
+// it halves between Pi = 0.002 and 2.6): the fluid between the bodies leaks
+// through their surfaces in proportion to both. So C is tabulated on a Pi
+// axis and looked up at the run's nu dt/h^2 and each pair's own speeds at
+// the start of the step: the closing speed for the squeeze, the sliding
+// speed of the surfaces for the shear (the speeds the calibration's Pi is
+// measured with). Outside a radius's tabulated Pi the nearest column is used
+// (a pair at rest has Pi = 0; its correction multiplies a vanishing speed).
 //
 // The two coefficients enter the contact-point form of the thin-gap
 // resistance (collision_model.cc): c_n multiplies the closing speed, c_s the
@@ -32,6 +42,7 @@
 
 #include <dlmfd/core/parameters.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -39,32 +50,39 @@
 namespace dlmfd
 {
   /// The resolved resistance F / (mu V) of the calibration runs against
-  /// gap / h, for several a / h, per geometry (pair_normal, wall_normal,
+  /// gap / h, for several a / h and Pi, per geometry (pair_normal, wall_normal,
   /// wall_tangential).
   class ResolvedResistance
   {
   public:
     /// The compiled-in table (data/resolved_lubrication.csv).
     ResolvedResistance();
-    /// A table in the CSV form geometry,a_over_h,gap_over_h,resistance.
+    /// A table in the CSV form geometry,a_over_h,pi,gap_over_h,resistance.
     explicit ResolvedResistance(const std::string &csv);
 
     /// The resolved F / (mu V) of @p geometry for a cylinder of @p a_over_h
-    /// cells at the gap @p gap_over_h: linear in the gap, linear in a/h
-    /// between the two tabulated radii around it. Throws InputError outside
-    /// the table's range.
-    double operator()(const std::string &geometry, double a_over_h, double gap_over_h) const;
+    /// cells at the gap @p gap_over_h and @p pi: linear in the gap, linear in
+    /// log Pi between the two tabulated Pi around it (the nearest outside
+    /// them), linear in a/h between the two tabulated radii around it. Throws
+    /// InputError outside the table's radii and gaps.
+    double operator()(const std::string &geometry, double a_over_h, double pi, double gap_over_h) const;
+
+    /// The tabulated Pi of @p geometry at the radius @p a_over_h (empty: not tabulated).
+    std::vector<double> pi_columns(const std::string &geometry, double a_over_h) const;
 
   private:
     using Curve = std::vector<std::pair<double, double>>; // (gap/h, F/(mu V)), by gap
-    std::map<std::string, std::map<double, Curve>> curves;
+    using ByPi  = std::map<double, Curve>;
+    std::map<std::string, std::map<double, ByPi>> curves; // geometry -> a/h -> Pi -> curve
+    double at_radius(const std::string &geometry, const ByPi &columns, double pi, double gap_over_h) const;
   };
 
   class LubricationCorrection
   {
   public:
-    /// @p h the fluid cell size, @p mu the viscosity 1/Re.
-    LubricationCorrection(const CollisionParameters &parameters, double h, double mu,
+    /// @p h the fluid cell size, @p mu the viscosity 1/Re (= nu: the fluid's density is 1),
+    /// @p dt the fluid time step.
+    LubricationCorrection(const CollisionParameters &parameters, double h, double mu, double dt,
                           const ResolvedResistance &resolved = ResolvedResistance());
 
     struct Coefficients
@@ -72,10 +90,22 @@ namespace dlmfd
       double squeeze = 0.; // c_n
       double shear   = 0.; // c_s
     };
+    /// The relative motion of the two surfaces at the contact point that sets Pi:
+    /// the closing speed (along the line of centres) and the sliding speed (across it).
+    struct Motion
+    {
+      double closing = 0.;
+      double sliding = 0.;
+    };
     /// Two cylinders of radii @p a_p, @p a_q at the gap @p gap.
-    Coefficients pair(double a_p, double a_q, double gap) const;
+    Coefficients pair(double a_p, double a_q, double gap, const Motion &motion) const;
     /// A cylinder of radius @p a at the gap @p gap from a wall.
-    Coefficients wall(double a, double gap) const;
+    Coefficients wall(double a, double gap, const Motion &motion) const;
+    /// Pi = nu V dt^2/h^3 of the speed @p V in this run.
+    double pi(double V) const { return nu_dt_over_h2 * std::abs(V) * dt_over_h; }
+    /// Throws InputError (naming the bench that calibrates it) if the correction of a
+    /// particle of radius @p a is outside the table (its radius, or its activation gap).
+    void check_radius(double a) const;
     /// The largest activation gap of particles up to the radius @p a_max.
     double reach(double a_max) const;
 
@@ -95,10 +125,11 @@ namespace dlmfd
     /// c(g) of one geometry: R the reduced radius, @p kappa its next-order term, a_eq the
     /// radius of the calibration run with the same reduced radius, a_small the radius the
     /// activation and roughness gaps are measured in.
-    Coefficients correction(double R, double gap, const std::string &normal, double kappa, double a_eq,
-                            double a_small) const;
+    Coefficients correction(double R, double gap, const Motion &motion, const std::string &normal, double kappa,
+                            double a_eq, double a_small) const;
 
     ResolvedResistance resolved;
     double             h, mu, activation, epsilon_r;
+    double             nu_dt_over_h2, dt_over_h;
   };
 } // namespace dlmfd

@@ -64,6 +64,8 @@ namespace dlmfd
     /// The forces at the current positions and velocities (particles whose
     /// motion is given): the lubrication correction and the normal contact.
     void evaluate(const std::vector<Particle> &particles, std::vector<std::array<double, 3>> &force);
+    /// Throws InputError if a radius lies outside the lubrication correction's calibration.
+    void check_particles(const std::vector<Particle> &particles) const;
 
     /// The move of the last step, X^{n+1} - X^n and theta^{n+1} - theta^n.
     const std::vector<Tensor<1, 2>> &displacement() const { return moved; }
@@ -98,6 +100,10 @@ namespace dlmfd
     };
     static Geometry geometry(const Candidate &c, const Tensor<1, 2> &shift_p, const Tensor<1, 2> &shift_q,
                              double a_p, double a_q);
+    /// The closing and sliding speeds of the surfaces at the contact point of @p g, q's
+    /// velocity relative to p's (a wall: @p U_p the wall's velocity, no spin).
+    static LubricationCorrection::Motion relative_motion(const Geometry &g, bool wall, const Tensor<1, 2> &U_p,
+                                                         double omega_p, const Tensor<1, 2> &U_q, double omega_q);
 
     /// A cluster: particles (ascending) that candidates link, and those candidates (indices into
     /// the step's list); a particle alone whose U* carries a contact force is one too.
