@@ -544,6 +544,12 @@ namespace dlmfd
                       "the mesh misses is added; it is 0 there (continuous). Set it where the mesh resolves the "
                       "gap, where the resolved squeeze force is within a few per cent of the exact one "
                       "(doc/verification.md 11). 0: no lubrication correction.");
+    prm.declare_entry("lubrication shear activation gap", "1", Patterns::Double(0.),
+                      "soft contact: the gap (in radii of the smaller particle) below which the shear part of "
+                      "the lubrication correction acts (at most the activation gap above). The thin-gap shear "
+                      "form describes the change of the sliding resistance from a radius down (between a and a/4 "
+                      "it agrees with the resolved change to 2 %), not from 2 radii (twice it between 2a and a): "
+                      "above a radius it would add resistance the mesh resolves (doc/verification.md 11).");
     prm.declare_entry("roughness gap", "5e-3", Patterns::Double(1e-8, 1.),
                       "soft contact: epsilon_r, in radii: below this gap (and in contact) the lubrication "
                       "correction keeps its value at epsilon_r (the surface roughness).");
@@ -684,6 +690,7 @@ namespace dlmfd
     collisions.substeps_per_contact    = prm.get_integer("sub-steps per contact");
     collisions.lubrication_activation  = prm.get_double("lubrication activation gap");
     collisions.roughness_gap           = prm.get_double("roughness gap");
+    collisions.shear_activation        = prm.get_double("lubrication shear activation gap");
     collisions.contact_overlap_limit   = prm.get_double("contact overlap limit");
     prm.leave_subsection();
     prm.enter_subsection("random suspension");

@@ -133,6 +133,7 @@ namespace dlmfd
     , h(h)
     , mu(mu)
     , activation(parameters.lubrication_activation)
+    , shear_activation(std::min(parameters.shear_activation, parameters.lubrication_activation))
     , epsilon_r(parameters.roughness_gap)
     , nu_dt_over_h2(mu * dt / (h * h))
     , dt_over_h(dt / h)
@@ -164,7 +165,8 @@ namespace dlmfd
     auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", a_eq / h, pi_s, s / h); };
     auto C_n = [&](const double s) { return resolved(normal, a_eq / h, pi_n, s / h); };
     c.squeeze = mu * ((squeeze_form(R, g, kappa) - squeeze_form(R, g_a, kappa)) - (C_n(g) - C_n(g_a)));
-    c.shear   = mu * ((shear_form(R, g) - shear_form(R, g_a)) - (C_s(g) - C_s(g_a)));
+    if (const double g_s = shear_activation * a_small; g < g_s)
+      c.shear = mu * ((shear_form(R, g) - shear_form(R, g_s)) - (C_s(g) - C_s(g_s)));
     // where the resolved part rises faster than the thin-gap form (its noise as the bodies
     // cross the cells), the correction adds nothing: it never removes resistance
     c.squeeze = std::max(c.squeeze, 0.);

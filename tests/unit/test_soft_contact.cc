@@ -399,6 +399,34 @@ TEST(LubricationCorrection, ContinuousAtActivationBoundedAtRoughness)
     }
 }
 
+TEST(LubricationCorrection, ShearActsFromItsOwnActivationGap)
+{
+  // activation 1.5 radii (the squeeze), shear 0.75: between them only the squeeze acts
+  CollisionParameters c;
+  c.lubrication_activation = 1.5;
+  c.shear_activation       = 0.75;
+  const double             h = 1. / 8, mu = 0.1, a = 0.5;
+  const ResolvedResistance table(synthetic_table());
+  const LubricationCorrection lubrication(c, h, mu, 0.01, table);
+  const LubricationCorrection::Motion still;
+  const auto between = lubrication.wall(a, 0.76 * a, still);
+  EXPECT_GT(between.squeeze, 0.);
+  EXPECT_EQ(between.shear, 0.);
+  EXPECT_LT(lubrication.wall(a, 0.75 * a * (1. - 1e-8), still).shear, 1e-6); // continuous there
+  // below it: [S(g) - S(g_s)] - [C(g) - C(g_s)] with the flat synthetic C (no resolved change)
+  EXPECT_NEAR(lubrication.wall(a, 0.2 * a, still).shear,
+              mu * (LubricationCorrection::shear_form(a, 0.2 * a) - LubricationCorrection::shear_form(a, 0.75 * a)),
+              1e-12);
+  // the shear never starts above the squeeze's activation gap
+  c.shear_activation = 5.;
+  const double beyond = LubricationCorrection(c, h, mu, 0.01, table).wall(a, 1.2 * a, still).shear;
+  c.shear_activation  = 1.5;
+  EXPECT_GT(beyond, 0.);
+  EXPECT_EQ(beyond, LubricationCorrection(c, h, mu, 0.01, table).wall(a, 1.2 * a, still).shear);
+  c.lubrication_activation = 0.5;
+  EXPECT_EQ(LubricationCorrection(c, h, mu, 0.01, table).wall(a, 0.6 * a, still).shear, 0.);
+}
+
 TEST(LubricationCorrection, ResolvedPartIsLookedUpAtTheRunsPi)
 {
   // Pi = nu V dt^2/h^3: h = 1/16, nu = 0.1, dt = 0.01 give Pi = 0.04096 V

@@ -232,6 +232,7 @@ namespace dlmfd
     double       friction_coefficient    = 0.15; // mu_c of Coulomb's law
     unsigned int substeps_per_contact    = 40;   // sub-steps of the particle equations over T_c
     double       lubrication_activation  = 2.;   // the gap below which the correction acts, in radii
+    double       shear_activation        = 1.;   // the same for its shear part (at most the above), in radii
     double       roughness_gap           = 5e-3; // epsilon_r: the correction is frozen below it, in radii
     double       contact_overlap_limit   = 0.1;  // soft contact: an overlap beyond this (in radii) stops the run
   };

@@ -33,6 +33,13 @@
 // measured with). Outside a radius's tabulated Pi the nearest column is used
 // (a pair at rest has Pi = 0; its correction multiplies a vanishing speed).
 //
+// The shear part has its own, smaller activation gap (a radius by default): the
+// thin-gap shear form pi mu (2R/g)^{1/2} has no next-order term here, and its
+// change between 2a and a is twice the resolved one (1.30 against 0.62 at a/8,
+// a wall), which would add resistance where the mesh resolves the flow (a
+// cylinder settling between two walls a radius away: 3 % slower); between a
+// and a/4 the two changes agree to 2 %.
+//
 // The two coefficients enter the contact-point form of the thin-gap
 // resistance (collision_model.cc): c_n multiplies the closing speed, c_s the
 // surface velocities. The pair's shear is calibrated on a cylinder of the
@@ -129,7 +136,7 @@ namespace dlmfd
                             double a_eq, double a_small) const;
 
     ResolvedResistance resolved;
-    double             h, mu, activation, epsilon_r;
+    double             h, mu, activation, shear_activation, epsilon_r;
     double             nu_dt_over_h2, dt_over_h;
   };
 } // namespace dlmfd
