@@ -547,9 +547,8 @@ namespace dlmfd
     prm.declare_entry("lubrication shear activation gap", "1", Patterns::Double(0.),
                       "soft contact: the gap (in radii of the smaller particle) below which the shear part of "
                       "the lubrication correction acts (at most the activation gap above). The thin-gap shear "
-                      "form describes the change of the sliding resistance from a radius down (between a and a/4 "
-                      "it agrees with the resolved change to 2 %), not from 2 radii (twice it between 2a and a): "
-                      "above a radius it would add resistance the mesh resolves (doc/verification.md 11).");
+                      "form describes the change of the sliding resistance from about a radius down; above it, "
+                      "it would add resistance the mesh resolves (doc/verification.md 11).");
     prm.declare_entry("roughness gap", "5e-3", Patterns::Double(1e-8, 1.),
                       "soft contact: epsilon_r, in radii: below this gap (and in contact) the lubrication "
                       "correction keeps its value at epsilon_r (the surface roughness).");

@@ -24,9 +24,8 @@
 //
 // The resolved near-contact force depends on the fractional step through
 // Pi = nu V dt^2 / h^3 = (nu dt/h^2)(V dt/h), the viscous spreading and the
-// motion of a step (doc/verification.md section 11: at h = a/8 and g = a/4
-// it halves between Pi = 0.002 and 2.6): the fluid between the bodies leaks
-// through their surfaces in proportion to both. So C is tabulated on a Pi
+// motion of a step (doc/verification.md section 11): the fluid between the
+// bodies leaks through their surfaces in proportion to both. So C is tabulated on a Pi
 // axis and looked up at the run's nu dt/h^2 and each pair's own speeds at
 // the start of the step: the closing speed for the squeeze, the sliding
 // speed of the surfaces for the shear (the speeds the calibration's Pi is
@@ -34,11 +33,10 @@
 // (a pair at rest has Pi = 0; its correction multiplies a vanishing speed).
 //
 // The shear part has its own, smaller activation gap (a radius by default): the
-// thin-gap shear form pi mu (2R/g)^{1/2} has no next-order term here, and its
-// change between 2a and a is twice the resolved one (1.30 against 0.62 at a/8,
-// a wall), which would add resistance where the mesh resolves the flow (a
-// cylinder settling between two walls a radius away: 3 % slower); between a
-// and a/4 the two changes agree to 2 %.
+// thin-gap shear form pi mu (2R/g)^{1/2} has no next-order term here, and
+// above a radius its change differs from what the mesh resolves there, so
+// it would add resistance the mesh already has (doc/verification.md
+// section 11, the cylinder settling between two walls).
 //
 // The two coefficients enter the contact-point form of the thin-gap
 // resistance (collision_model.cc): c_n multiplies the closing speed, c_s the
