@@ -58,17 +58,6 @@ namespace dlmfd
     }
   } // namespace
 
-  std::vector<double> ResolvedResistance::pi_columns(const std::string &geometry, const double a_over_h) const
-  {
-    std::vector<double> columns;
-    if (const auto g = curves.find(geometry); g != curves.end())
-      for (const auto &[a, by_pi] : g->second)
-        if (std::abs(a - a_over_h) <= 1e-12 * a_over_h)
-          for (const auto &column : by_pi)
-            columns.push_back(column.first);
-    return columns;
-  }
-
   double ResolvedResistance::at_radius(const std::string &geometry, const ByPi &columns, const double pi,
                                        const double gap_over_h) const
   {

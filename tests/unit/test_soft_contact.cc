@@ -435,8 +435,6 @@ TEST(LubricationCorrection, ResolvedPartIsLookedUpAtTheRunsPi)
   c.roughness_gap          = 5e-3;
   const double             h = 1. / 16, mu = 0.1, dt = 0.01, a = 0.5;
   const ResolvedResistance table(synthetic_table(true));
-  EXPECT_EQ(table.pi_columns("pair_normal", 4), (std::vector<double>{0.01, 1.}));
-  EXPECT_TRUE(table.pi_columns("pair_normal", 5).empty());
   // between the columns linear in log Pi: at Pi = 0.1, half-way; beyond them the nearest
   const double C_low = 10. / 1.25, C_high = 20. / 1.25; // at a quarter of a cell, by the table's linear rows
   EXPECT_NEAR(table("pair_normal", 8, 0.1, 0.25), 0.5 * (C_low + C_high), 1e-5);

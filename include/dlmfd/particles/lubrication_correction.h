@@ -72,9 +72,6 @@ namespace dlmfd
     /// InputError outside the table's radii and gaps.
     double operator()(const std::string &geometry, double a_over_h, double pi, double gap_over_h) const;
 
-    /// The tabulated Pi of @p geometry at the radius @p a_over_h (empty: not tabulated).
-    std::vector<double> pi_columns(const std::string &geometry, double a_over_h) const;
-
   private:
     using Curve = std::vector<std::pair<double, double>>; // (gap/h, F/(mu V)), by gap
     using ByPi  = std::map<double, Curve>;
