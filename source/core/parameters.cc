@@ -501,7 +501,7 @@ namespace dlmfd
                       "spring-dashpot contact with Coulomb friction (restitution coefficient, contact "
                       "duration, friction coefficient) sub-stepped inside the fluid step, plus the "
                       "lubrication the mesh misses (the thin-gap resistance minus the resolved one measured "
-                      "for this h/a, time step and closing speed; particles of 4 to 16 cells in radius), "
+                      "for this h/a, time step and closing speed; particles of 2 to 32 cells in radius), "
                       "frozen below the roughness gap; "
                       "lubrication = the paper's (Section 3.3) unresolved lubrication force (73) of 2D cylinders, cut off at "
                       "r_0, plus the short-range repulsive force F^sP; repulsive force = the artificial "
@@ -552,6 +552,10 @@ namespace dlmfd
     prm.declare_entry("roughness gap", "5e-3", Patterns::Double(1e-8, 1.),
                       "soft contact: epsilon_r, in radii: below this gap (and in contact) the lubrication "
                       "correction keeps its value at epsilon_r (the surface roughness).");
+    prm.declare_entry("lubrication calibration table", "", Patterns::Anything(),
+                      "soft contact: a CSV file geometry,a_over_h,pi,gap_over_h,resistance of the resolved "
+                      "near-contact resistance (bench/lubrication_calibration --combine writes one) to use "
+                      "instead of the compiled-in data/resolved_lubrication.csv; empty: the compiled-in one.");
     prm.declare_entry("contact overlap limit", "0.1", Patterns::Double(0., 1.),
                       "soft contact: an overlap beyond this (in radii) stops the run (shorten the contact "
                       "duration for stiffer contacts).");
@@ -689,6 +693,7 @@ namespace dlmfd
     collisions.substeps_per_contact    = prm.get_integer("sub-steps per contact");
     collisions.lubrication_activation  = prm.get_double("lubrication activation gap");
     collisions.roughness_gap           = prm.get_double("roughness gap");
+    collisions.lubrication_table       = prm.get("lubrication calibration table");
     collisions.shear_activation        = prm.get_double("lubrication shear activation gap");
     collisions.contact_overlap_limit   = prm.get_double("contact overlap limit");
     prm.leave_subsection();

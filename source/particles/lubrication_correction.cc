@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 namespace dlmfd
@@ -17,28 +18,59 @@ namespace dlmfd
   {
     std::istringstream in(csv);
     std::string        line;
-    std::getline(in, line); // the header
+    const std::string header = "geometry,a_over_h,pi,gap_over_h,resistance";
+    std::getline(in, line);
+    if (line.compare(0, header.size(), header) != 0)
+      throw InputError("resolved lubrication table: the first line is <" + line + ">, not <" + header + ">");
     while (std::getline(in, line))
       {
         if (line.empty())
           continue;
         std::istringstream row(line);
-        std::string        geometry, a, pi, gap, value;
+        std::string        geometry, field[4];
         std::getline(row, geometry, ',');
-        std::getline(row, a, ',');
-        std::getline(row, pi, ',');
-        std::getline(row, gap, ',');
-        std::getline(row, value, ',');
-        AssertThrow(!value.empty() && std::stod(pi) > 0.,
-                    ExcMessage("resolved lubrication table: <" + line +
-                               "> is not geometry,a_over_h,pi,gap_over_h,resistance with pi > 0"));
-        curves[geometry][std::stod(a)][std::stod(pi)].emplace_back(std::stod(gap), std::stod(value));
+        double value[4];
+        try
+          {
+            for (int i = 0; i < 4; ++i)
+              {
+                std::getline(row, field[i], ',');
+                std::size_t used = 0;
+                value[i]         = std::stod(field[i], &used);
+                if (field[i].find_first_not_of(" \r", used) != std::string::npos)
+                  throw std::invalid_argument(field[i]);
+              }
+          }
+        catch (const std::logic_error &)
+          {
+            throw InputError("resolved lubrication table: <" + line + "> is not " + header);
+          }
+        if (!(value[1] > 0.) || !(value[0] > 0.) || !std::isfinite(value[3]))
+          throw InputError("resolved lubrication table: <" + line + "> needs a_over_h > 0, pi > 0, a finite resistance");
+        curves[geometry][value[0]][value[1]].emplace_back(value[2], value[3]);
       }
     for (auto &[geometry, by_radius] : curves)
       for (auto &[a, by_pi] : by_radius)
         for (auto &[pi, curve] : by_pi)
           std::sort(curve.begin(), curve.end());
-    AssertThrow(!curves.empty(), ExcMessage("the resolved lubrication table is empty"));
+    if (curves.empty())
+      throw InputError("the resolved lubrication table has no rows");
+    for (const char *geometry : {"pair_normal", "wall_normal", "wall_tangential"})
+      if (curves.find(geometry) == curves.end())
+        throw InputError(std::string("the resolved lubrication table has no ") + geometry + " rows");
+  }
+
+  ResolvedResistance ResolvedResistance::of(const CollisionParameters &parameters)
+  {
+    if (parameters.lubrication_table.empty())
+      return ResolvedResistance();
+    std::ifstream file(parameters.lubrication_table);
+    if (!file)
+      throw InputError("particles/collisions/lubrication calibration table: cannot read <" +
+                       parameters.lubrication_table + ">");
+    std::stringstream csv;
+    csv << file.rdbuf();
+    return ResolvedResistance(csv.str());
   }
 
   namespace
@@ -64,11 +96,12 @@ namespace dlmfd
     auto check = [&](const Curve &curve) {
       if (gap_over_h > curve.back().first * (1. + 1e-9))
         {
-          char m[400];
+          char m[600];
           std::snprintf(m, sizeof(m),
                         "collision model = soft contact: the lubrication correction is calibrated for gaps up to "
                         "%.3g cells, this case needs %.3g (%s); run bench/lubrication_calibration for it "
-                        "(--radii-in-cells, --largest-gap), or set particles/collisions/lubrication activation gap = 0",
+                        "(--radii-in-cells, --largest-gap; then set particles/collisions/lubrication calibration "
+                        "table), or set particles/collisions/lubrication activation gap = 0",
                         curve.back().first, gap_over_h, geometry.c_str());
           throw InputError(m);
         }
@@ -85,6 +118,13 @@ namespace dlmfd
     return (1. - w) * check(lower->second) + w * check(upper->second);
   }
 
+  std::pair<double, double> ResolvedResistance::radii(const std::string &geometry) const
+  {
+    const auto g = curves.find(geometry);
+    AssertThrow(g != curves.end(), ExcMessage("no resolved lubrication curve <" + geometry + ">"));
+    return {g->second.begin()->first, g->second.rbegin()->first};
+  }
+
   double ResolvedResistance::operator()(const std::string &geometry, const double a_over_h, const double pi,
                                         const double gap_over_h) const
   {
@@ -93,11 +133,12 @@ namespace dlmfd
     const auto  &by_radius = g->second;
     const double lo = by_radius.begin()->first, hi = by_radius.rbegin()->first;
     auto         fail = [&](const char *what, const double value) {
-      char m[400];
+      char m[600];
       std::snprintf(m, sizeof(m),
                     "collision model = soft contact: the lubrication correction is calibrated for %s, this case "
-                    "needs %.3g (%s); run bench/lubrication_calibration for it (--radii-in-cells, --largest-gap), "
-                    "or set particles/collisions/lubrication activation gap = 0",
+                    "needs %.3g (%s); run bench/lubrication_calibration for it (--radii-in-cells, --largest-gap; "
+                    "then set particles/collisions/lubrication calibration table), or set "
+                    "particles/collisions/lubrication activation gap = 0",
                     what, value, geometry.c_str());
       throw InputError(m);
     };
@@ -138,6 +179,41 @@ namespace dlmfd
     return M_PI * std::sqrt(2. * R / gap);
   }
 
+  LubricationCorrection::Coefficients LubricationCorrection::tabulated(const double R, const double g,
+                                                                       const double g_a, const double g_s,
+                                                                       const Motion &motion, const std::string &normal,
+                                                                       const double kappa, const double a_eq) const
+  {
+    Coefficients c;
+    // the wall's sliding of a cylinder of the same size, F_t = 2 c_s U: its table is 2 C_s
+    const double pi_n = pi(motion.closing), pi_s = pi(motion.sliding);
+    auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", a_eq / h, pi_s, s / h); };
+    auto C_n = [&](const double s) { return resolved(normal, a_eq / h, pi_n, s / h); };
+    c.squeeze = mu * ((squeeze_form(R, g, kappa) - squeeze_form(R, g_a, kappa)) - (C_n(g) - C_n(g_a)));
+    if (g < g_s)
+      c.shear = mu * ((shear_form(R, g) - shear_form(R, g_s)) - (C_s(g) - C_s(g_s)));
+    return c;
+  }
+
+  double LubricationCorrection::calibrated_radius(const double a_eq, const std::string &normal) const
+  {
+    const auto [lo_n, hi_n] = resolved.radii(normal);
+    const auto [lo_s, hi_s] = resolved.radii("wall_tangential");
+    const double lo = std::max(lo_n, lo_s), hi = std::min(hi_n, hi_s), A = a_eq / h;
+    if (A < lo / radius_extrapolation * (1. - 1e-12) || A > hi * radius_extrapolation * (1. + 1e-12))
+      {
+        char m[600];
+        std::snprintf(m, sizeof(m),
+                      "collision model = soft contact: the lubrication correction is calibrated for radii of %g to "
+                      "%g cells (tabulated %g to %g), this case has %.3g (%s); calibrate it (bench/lubrication_calibration "
+                      "--radii-in-cells, then set particles/collisions/lubrication calibration table), or set "
+                      "particles/collisions/lubrication activation gap = 0",
+                      lo / radius_extrapolation, hi * radius_extrapolation, lo, hi, A, normal.c_str());
+        throw InputError(m);
+      }
+    return std::clamp(A, lo, hi);
+  }
+
   LubricationCorrection::Coefficients LubricationCorrection::correction(const double R, const double gap,
                                                                         const Motion      &motion,
                                                                         const std::string &normal,
@@ -145,17 +221,26 @@ namespace dlmfd
                                                                         const double a_small) const
   {
     Coefficients c;
-    const double g_a = activation * a_small;
+    const double g_a = activation * a_small, g_s = shear_activation * a_small;
     const double g   = std::max(gap, epsilon_r * a_small);
     if (!(g < g_a))
       return c;
-    // the wall's sliding of a cylinder of the same size, F_t = 2 c_s U: its table is 2 C_s
-    const double pi_n = pi(motion.closing), pi_s = pi(motion.sliding);
-    auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", a_eq / h, pi_s, s / h); };
-    auto C_n = [&](const double s) { return resolved(normal, a_eq / h, pi_n, s / h); };
-    c.squeeze = mu * ((squeeze_form(R, g, kappa) - squeeze_form(R, g_a, kappa)) - (C_n(g) - C_n(g_a)));
-    if (const double g_s = shear_activation * a_small; g < g_s)
-      c.shear = mu * ((shear_form(R, g) - shear_form(R, g_s)) - (C_s(g) - C_s(g_s)));
+    const double A = calibrated_radius(a_eq, normal);
+    if (A == a_eq / h)
+      c = tabulated(R, g, g_a, g_s, motion, normal, kappa, a_eq);
+    else
+      {
+        // beyond the table: the tabulated radius s a_eq at the same gap in cells and Pi, from
+        // the smaller of the two activation gaps, scaled by the ratio of the thin-gap changes
+        const double s = A * h / a_eq, ga = std::min(g_a, s * g_a), gs = std::min(g_s, s * g_s);
+        if (!(g < ga))
+          return c;
+        const Coefficients at = tabulated(s * R, g, ga, gs, motion, normal, kappa, A * h);
+        c.squeeze = at.squeeze * (squeeze_form(R, g, kappa) - squeeze_form(R, ga, kappa)) /
+                    (squeeze_form(s * R, g, kappa) - squeeze_form(s * R, ga, kappa));
+        if (g < gs)
+          c.shear = at.shear * (shear_form(R, g) - shear_form(R, gs)) / (shear_form(s * R, g) - shear_form(s * R, gs));
+      }
     // where the resolved part rises faster than the thin-gap form (its noise as the bodies
     // cross the cells), the correction adds nothing: it never removes resistance
     c.squeeze = std::max(c.squeeze, 0.);
@@ -179,8 +264,12 @@ namespace dlmfd
   void LubricationCorrection::check_radius(const double a) const
   {
     if (activation > 0.)
-      for (const char *geometry : {"pair_normal", "wall_normal", "wall_tangential"})
-        resolved(geometry, a / h, 0., activation * a / h);
+      for (const char *normal : {"pair_normal", "wall_normal"})
+        {
+          const double A = calibrated_radius(a, normal), g_a = activation * a * std::min(1., A * h / a);
+          for (const char *geometry : {normal, "wall_tangential"})
+            resolved(geometry, A, 0., g_a / h);
+        }
   }
 
   double LubricationCorrection::reach(const double a_max) const { return activation * a_max; }

@@ -36,7 +36,7 @@ namespace dlmfd
     , time_step(p.time.time_step)
     , law(parameters.restitution_coefficient, parameters.contact_duration * p.time.time_step,
           parameters.friction_coefficient)
-    , lubrication(parameters, h, mu, p.time.time_step)
+    , lubrication(parameters, h, mu, p.time.time_step, ResolvedResistance::of(parameters))
     , neighbours(p.geometry)
   {}
 

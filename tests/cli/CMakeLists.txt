@@ -25,11 +25,19 @@ dlmfd_cli_error_test(missing_file "no_such_file.prm|cannot open" ${_dir}/no_such
 dlmfd_cli_error_test(set_unknown_entry "--set|physics/Reynold number" --set "physics/Reynold number=3" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(set_out_of_range "--set|time/time step|-1" --set "time/time step=-1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(unknown_option "--frobnicate" --frobnicate)
-# soft contact with a particle of 3 cells in radius (the lubrication correction is calibrated for 4 to 16): the
-# run stops at the start, before any pair comes near, naming the bench that calibrates it
-dlmfd_cli_error_test(soft_contact_radius_outside_calibration "soft contact|radii of 4 to 16 cells|needs 3|bench/lubrication_calibration"
-  --set "geometry/cells per unit length=6" --set "output/write vtu=false"
+# soft contact with a particle of 1.5 cells in radius (the lubrication correction is calibrated for 4 to 16 and
+# carried to 2 to 32): the run stops at the start, before any pair comes near, naming the bench that calibrates it
+dlmfd_cli_error_test(soft_contact_radius_outside_calibration "soft contact|radii of 2 to 32 cells|has 1.5|bench/lubrication_calibration"
+  --set "geometry/cells per unit length=3" --set "output/write vtu=false"
   --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/radius_outside" ${_dir}/../../prm/wall_collision.prm)
+# a calibration table of one's own that cannot be read, or is not one
+dlmfd_cli_error_test(lubrication_table_missing "lubrication calibration table|cannot read|no_such_table.csv"
+  --set "particles/collisions/lubrication calibration table=${_dir}/no_such_table.csv" --set "output/write vtu=false"
+  --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/table_missing" ${_dir}/../../prm/wall_collision.prm)
+dlmfd_cli_error_test(lubrication_table_malformed "resolved lubrication table|pair_normal,8,0.01,one,13.0|is not"
+  --set "particles/collisions/lubrication calibration table=${_dir}/malformed_lubrication_table.csv"
+  --set "output/write vtu=false" --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/table_malformed"
+  ${_dir}/../../prm/wall_collision.prm)
 dlmfd_cli_error_test(unstable_run "not finite|reduce the time step" --set "time/time step=0.05" --set "output/write vtu=false"
   --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/unstable" ${_dir}/../../prm/heated_cavity_ra1e5.prm)
 

@@ -6,5 +6,7 @@ add_executable(unit_tests main.cc test_parameters.cc test_csv_table.cc test_osci
                test_lagrangian_mesh.cc test_collisions.cc test_checkpoint.cc test_profile.cc test_brownian.cc
                test_fast_diagonalisation.cc test_soft_contact.cc)
 target_link_libraries(unit_tests ${DLMFD_LIB} GTest::gtest)
+# the shipped calibration, for the test that carries one of its radii to another
+target_compile_definitions(unit_tests PRIVATE DLMFD_RESOLVED_LUBRICATION_TABLE="${CMAKE_SOURCE_DIR}/data/resolved_lubrication.csv")
 deal_ii_setup_target(unit_tests ${DLMFD_BUILD_TYPE_FOR_EXE})
 gtest_discover_tests(unit_tests TEST_PREFIX "unit." WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -19,7 +19,9 @@
 #include "test_particle.h"
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 using namespace dlmfd;
 
@@ -467,4 +469,60 @@ TEST(LubricationCorrection, ResolvedPartIsLookedUpAtTheRunsPi)
   // a row without its Pi is an error that names the form
   EXPECT_THROW(ResolvedResistance("geometry,a_over_h,gap_over_h,resistance\npair_normal,4,0.05,1.0\n"),
                std::exception);
+}
+
+TEST(LubricationCorrection, CarriedBeyondTheTableByTheThinGapScaling)
+{
+  // The shipped calibration's a/h = 8 alone, carried a factor 2 down and up (to a/h = 4
+  // and 16), against the shipped columns of those radii: the squeeze correction of a pair
+  // and of a wall at 0.25 to 2 cells and Pi = 0.01 to 1 (by the closing speed), its error
+  // in units of the thin-gap change from the activation gap (2a) down, which the total
+  // force is made of near contact. Measured: at most 0.16 (the wall at a/4, Pi = 1, two
+  // cells), 0.043 on average.
+  std::ifstream     file(DLMFD_RESOLVED_LUBRICATION_TABLE);
+  std::stringstream whole;
+  whole << file.rdbuf();
+  std::istringstream in(whole.str());
+  std::string        line, only_8;
+  std::getline(in, line);
+  only_8 = line + "\n";
+  while (std::getline(in, line))
+    if (line.find(",8,") != std::string::npos)
+      only_8 += line + "\n";
+  const ResolvedResistance shipped(whole.str()), radius_8(only_8);
+  ASSERT_EQ(radius_8.radii("pair_normal"), std::make_pair(8., 8.));
+  CollisionParameters c; // activation 2 radii, shear from 1
+  const double        a = 0.5, mu = 0.1;
+  double              largest = 0., sum = 0.;
+  int                 n       = 0;
+  for (const double cells : {4., 16.})
+    {
+      const double h = a / cells, dt = 0.5 * h * h / mu; // nu dt/h^2 = 0.5
+      const LubricationCorrection full(c, h, mu, dt, shipped), carried(c, h, mu, dt, radius_8);
+      for (const double pi : {0.01, 0.1, 1.})
+        for (const double g_cells : {0.25, 0.5, 1., 2.})
+          for (const bool wall : {false, true})
+            {
+              const double g = g_cells * h;
+              const LubricationCorrection::Motion m{pi / (0.5 * dt / h), 0.};
+              EXPECT_NEAR(full.pi(m.closing), pi, 1e-12);
+              const double R = wall ? a : a / 2, kappa = wall ? LubricationCorrection::wall_next_order :
+                                                                LubricationCorrection::pair_next_order;
+              const double S = mu * (LubricationCorrection::squeeze_form(R, g, kappa) -
+                                     LubricationCorrection::squeeze_form(R, 2 * a, kappa));
+              const double error = (wall ? carried.wall(a, g, m).squeeze - full.wall(a, g, m).squeeze :
+                                           carried.pair(a, a, g, m).squeeze - full.pair(a, a, g, m).squeeze) / S;
+              EXPECT_LT(std::abs(error), 0.2) << cells << " cells, Pi " << pi << ", gap " << g_cells << " cells";
+              largest = std::max(largest, std::abs(error));
+              sum += std::abs(error);
+              ++n;
+            }
+    }
+  EXPECT_LT(sum / n, 0.06) << "largest " << largest;
+  // the range: a factor 2 beyond the table's radii, not more; inside it the table itself
+  const LubricationCorrection h_16(c, a / 16, mu, 0.01, radius_8);
+  EXPECT_NO_THROW(h_16.check_radius(a));       // 16 cells
+  EXPECT_THROW(h_16.check_radius(1.1 * a), InputError); // 17.6
+  EXPECT_NO_THROW(h_16.check_radius(a / 4));   // 4 cells
+  EXPECT_THROW(h_16.check_radius(a / 4.4), InputError); // 3.6
 }

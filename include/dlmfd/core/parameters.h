@@ -235,6 +235,7 @@ namespace dlmfd
     double       shear_activation        = 1.;   // the same for its shear part (at most the above), in radii
     double       roughness_gap           = 5e-3; // epsilon_r: the correction is frozen below it, in radii
     double       contact_overlap_limit   = 0.1;  // soft contact: an overlap beyond this (in radii) stops the run
+    std::string  lubrication_table;              // the calibration's CSV file; empty: the compiled-in one
   };
 
   /// A random configuration of non-overlapping particles, drawn at the start

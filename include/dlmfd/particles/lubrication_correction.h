@@ -38,6 +38,20 @@
 // it would add resistance the mesh already has (doc/verification.md
 // section 11, the cylinder settling between two walls).
 //
+// Radii beyond the table's (up to a factor radius_extrapolation on either
+// side) take the correction of the nearest tabulated radius at the same gap
+// in cells and the same Pi, scaled by the ratio of the two radii's thin-gap
+// changes, both from the smaller of the two activation gaps (in cells):
+//
+//   c(a, g) = c(a*, g) [S(a, g) - S(a, g*)] / [S(a*, g) - S(a*, g*)].
+//
+// That is, the share of the thin-gap change the mesh misses depends on the
+// gap in cells and on Pi, not on the radius: the Reynolds film of a larger
+// cylinder is the same film at the same gap in cells, stretched along the
+// surface, where the mesh resolves it (measured on the table, a/h = 4, 8 and
+// 16, and on the squeeze at a/32 against the reference: doc/verification.md
+// section 11).
+//
 // The two coefficients enter the contact-point form of the thin-gap
 // resistance (collision_model.cc): c_n multiplies the closing speed, c_s the
 // surface velocities. The pair's shear is calibrated on a cylinder of the
@@ -64,6 +78,9 @@ namespace dlmfd
     ResolvedResistance();
     /// A table in the CSV form geometry,a_over_h,pi,gap_over_h,resistance.
     explicit ResolvedResistance(const std::string &csv);
+    /// The table of CollisionParameters::lubrication_table: the compiled-in one if it is
+    /// empty, else that file (InputError if it cannot be read).
+    static ResolvedResistance of(const CollisionParameters &parameters);
 
     /// The resolved F / (mu V) of @p geometry for a cylinder of @p a_over_h
     /// cells at the gap @p gap_over_h and @p pi: linear in the gap, linear in
@@ -71,6 +88,8 @@ namespace dlmfd
     /// them), linear in a/h between the two tabulated radii around it. Throws
     /// InputError outside the table's radii and gaps.
     double operator()(const std::string &geometry, double a_over_h, double pi, double gap_over_h) const;
+    /// The smallest and the largest tabulated a/h of @p geometry.
+    std::pair<double, double> radii(const std::string &geometry) const;
 
   private:
     using Curve = std::vector<std::pair<double, double>>; // (gap/h, F/(mu V)), by gap
@@ -122,6 +141,10 @@ namespace dlmfd
     /// kappa of a cylinder and a wall: 21/20, the expansion of the closed form
     /// F = 4 pi mu V / (alpha - tanh alpha), cosh alpha = 1 + g/a (Jeffrey & Onishi, 1981).
     static constexpr double wall_next_order = 21. / 20.;
+    /// How far beyond the table's radii the correction is carried by the thin-gap scaling
+    /// (above): the factor of 2 it was checked over (a/h = 8 -> 4 and 8 -> 16 on the
+    /// table, 16 -> 32 on the squeeze).
+    static constexpr double radius_extrapolation = 2.;
 
   private:
     /// c(g) of one geometry: R the reduced radius, @p kappa its next-order term, a_eq the
@@ -129,6 +152,13 @@ namespace dlmfd
     /// activation and roughness gaps are measured in.
     Coefficients correction(double R, double gap, const Motion &motion, const std::string &normal, double kappa,
                             double a_eq, double a_small) const;
+    /// The correction of a tabulated radius a_eq (in the table): [S(g) - S(g_a)] - [C(g) - C(g_a)]
+    /// for the squeeze, the same with g_s for the shear, not yet clipped at 0.
+    Coefficients tabulated(double R, double g, double g_a, double g_s, const Motion &motion,
+                           const std::string &normal, double kappa, double a_eq) const;
+    /// The tabulated radius (a/h) a correction of @p a_eq is taken from; throws InputError
+    /// beyond radius_extrapolation.
+    double calibrated_radius(double a_eq, const std::string &normal) const;
 
     ResolvedResistance resolved;
     double             h, mu, activation, shear_activation, epsilon_r;
