@@ -495,9 +495,10 @@ namespace dlmfd
     prm.declare_entry("uzawa max iterations", "200", Patterns::Integer(1),
                       "An Uzawa iteration that needs more stops the run with an error.");
     prm.enter_subsection("collisions");
-    prm.declare_entry("collision model", "lubrication",
+    prm.declare_entry("collision model", "soft contact",
                       Patterns::Selection("soft contact|lubrication|repulsive force|none"),
-                      "Short-range forces between free particles and with the walls: soft contact = a "
+                      "Short-range forces between free particles and with the walls: soft contact (the most "
+                      "accurate near contact, doc/verification.md 11) = a "
                       "spring-dashpot contact with Coulomb friction (restitution coefficient, contact "
                       "duration, friction coefficient) sub-stepped inside the fluid step, plus the "
                       "lubrication the mesh misses (the thin-gap resistance minus the resolved one measured "

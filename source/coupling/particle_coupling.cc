@@ -55,7 +55,9 @@ namespace dlmfd
         temperature_disk = std::make_unique<LagrangianMesh<2, 2>>(state, sampling, mesh.cell_size(), 1);
       }
 
-    collisions.check_particles(state);
+    // collisions act between free particles only
+    if (free_motion())
+      collisions.check_particles(state);
     update_geometry();
   }
 

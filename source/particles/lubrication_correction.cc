@@ -70,7 +70,15 @@ namespace dlmfd
                        parameters.lubrication_table + ">");
     std::stringstream csv;
     csv << file.rdbuf();
-    return ResolvedResistance(csv.str());
+    try
+      {
+        return ResolvedResistance(csv.str());
+      }
+    catch (const InputError &e)
+      {
+        throw InputError("particles/collisions/lubrication calibration table <" + parameters.lubrication_table +
+                         ">: " + e.what());
+      }
   }
 
   namespace

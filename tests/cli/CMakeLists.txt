@@ -34,7 +34,7 @@ dlmfd_cli_error_test(soft_contact_radius_outside_calibration "soft contact|radii
 dlmfd_cli_error_test(lubrication_table_missing "lubrication calibration table|cannot read|no_such_table.csv"
   --set "particles/collisions/lubrication calibration table=${_dir}/no_such_table.csv" --set "output/write vtu=false"
   --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/table_missing" ${_dir}/../../prm/wall_collision.prm)
-dlmfd_cli_error_test(lubrication_table_malformed "resolved lubrication table|pair_normal,8,0.01,one,13.0|is not"
+dlmfd_cli_error_test(lubrication_table_malformed "lubrication calibration table|malformed_lubrication_table.csv|resolved lubrication table|pair_normal,8,0.01,one,13.0|is not"
   --set "particles/collisions/lubrication calibration table=${_dir}/malformed_lubrication_table.csv"
   --set "output/write vtu=false" --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/table_malformed"
   ${_dir}/../../prm/wall_collision.prm)

@@ -31,9 +31,11 @@ BAD_FREE_TEXT = {
     "particles/particles": ["1, 2", "1, 2, a", "1, 2, 0.5, 0, 0, 0, 0, 0"],
     "particles/particle file": ["no_such_particles.txt"],
     "output/output directory": ["", "/proc/dlmfd_sweep"],
+    "particles/collisions/lubrication calibration table": ["no_such_table.csv", "/proc"],
 }
 # free-text entries whose empty value is allowed (and what it means)
-EMPTY_ALLOWED = {"particles/particles": "no particles", "particles/particle file": "no file"}
+EMPTY_ALLOWED = {"particles/particles": "no particles", "particles/particle file": "no file",
+                 "particles/collisions/lubrication calibration table": "the compiled-in table"}
 
 
 def entries(tree, path=""):

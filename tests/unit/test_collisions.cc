@@ -159,6 +159,7 @@ namespace
     p.physics.reynolds               = 10.;
     p.particles.density_ratio        = 1.01;
     p.particles.motion               = ParticleParameters::Motion::free;
+    p.particles.collisions.model     = CollisionParameters::Model::lubrication; // the paper's (72)-(73)
     return p;
   }
   using dlmfd_unit::particle;

@@ -218,7 +218,7 @@ namespace dlmfd
       repulsive_force, // Glowinski et al. (2001): an artificial repulsive force
       none             // overlap stops the run
     };
-    Model  model                 = Model::lubrication;
+    Model  model                 = Model::soft_contact;
     double lubrication_cutoff    = 1.;   // r_0, in fluid cells h (the paper: h)
     double repulsive_range       = 1e-3; // of F^sP, in particle radii (the paper: 1e-3 a)
     double repulsive_force_scale = 1e-3; // F_0 of F^sP, in units of the viscous force mu U_c (= 1/Re)
