@@ -502,7 +502,7 @@ namespace dlmfd
                       "spring-dashpot contact with Coulomb friction (restitution coefficient, contact "
                       "duration, friction coefficient) sub-stepped inside the fluid step, plus the "
                       "lubrication the mesh misses (the thin-gap resistance minus the resolved one measured "
-                      "for this h/a, time step and closing speed; particles of 2 to 32 cells in radius), "
+                      "for this h/a, time step and closing speed; particles of 3 to 32 cells in radius), "
                       "frozen below the roughness gap; "
                       "lubrication = the paper's (Section 3.3) unresolved lubrication force (73) of 2D cylinders, cut off at "
                       "r_0, plus the short-range repulsive force F^sP; repulsive force = the artificial "

@@ -208,7 +208,8 @@ namespace dlmfd
     const auto [lo_n, hi_n] = resolved.radii(normal);
     const auto [lo_s, hi_s] = resolved.radii("wall_tangential");
     const double lo = std::max(lo_n, lo_s), hi = std::min(hi_n, hi_s), A = a_eq / h;
-    if (A < lo / radius_extrapolation * (1. - 1e-12) || A > hi * radius_extrapolation * (1. + 1e-12))
+    const double smallest = std::max(lo / radius_extrapolation, smallest_radius_in_cells);
+    if (A < smallest * (1. - 1e-12) || A > hi * radius_extrapolation * (1. + 1e-12))
       {
         char m[600];
         std::snprintf(m, sizeof(m),
@@ -216,7 +217,7 @@ namespace dlmfd
                       "%g cells (tabulated %g to %g), this case has %.3g (%s); calibrate it (bench/lubrication_calibration "
                       "--radii-in-cells, then set particles/collisions/lubrication calibration table), or set "
                       "particles/collisions/lubrication activation gap = 0",
-                      lo / radius_extrapolation, hi * radius_extrapolation, lo, hi, A, normal.c_str());
+                      smallest, hi * radius_extrapolation, lo, hi, A, normal.c_str());
         throw InputError(m);
       }
     return std::clamp(A, lo, hi);

@@ -26,8 +26,8 @@ dlmfd_cli_error_test(set_unknown_entry "--set|physics/Reynold number" --set "phy
 dlmfd_cli_error_test(set_out_of_range "--set|time/time step|-1" --set "time/time step=-1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(unknown_option "--frobnicate" --frobnicate)
 # soft contact with a particle of 1.5 cells in radius (the lubrication correction is calibrated for 4 to 16 and
-# carried to 2 to 32): the run stops at the start, before any pair comes near, naming the bench that calibrates it
-dlmfd_cli_error_test(soft_contact_radius_outside_calibration "soft contact|radii of 2 to 32 cells|has 1.5|bench/lubrication_calibration"
+# carried to 3 to 32): the run stops at the start, before any pair comes near, naming the bench that calibrates it
+dlmfd_cli_error_test(soft_contact_radius_outside_calibration "soft contact|radii of 3 to 32 cells|has 1.5|bench/lubrication_calibration"
   --set "geometry/cells per unit length=3" --set "output/write vtu=false"
   --set "output/output directory=${CMAKE_CURRENT_BINARY_DIR}/radius_outside" ${_dir}/../../prm/wall_collision.prm)
 # a calibration table of one's own that cannot be read, or is not one

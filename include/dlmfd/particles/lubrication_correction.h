@@ -38,8 +38,8 @@
 // it would add resistance the mesh already has (doc/verification.md
 // section 11, the cylinder settling between two walls).
 //
-// Radii beyond the table's (up to a factor radius_extrapolation on either
-// side) take the correction of the nearest tabulated radius at the same gap
+// Radii beyond the table's (up to a factor radius_extrapolation above it,
+// down to smallest_radius_in_cells below) take the correction of the nearest tabulated radius at the same gap
 // in cells and the same Pi, scaled by the ratio of the two radii's thin-gap
 // changes, both from the smaller of the two activation gaps (in cells):
 //
@@ -143,8 +143,12 @@ namespace dlmfd
     static constexpr double wall_next_order = 21. / 20.;
     /// How far beyond the table's radii the correction is carried by the thin-gap scaling
     /// (above): the factor of 2 it was checked over (a/h = 8 -> 4 and 8 -> 16 on the
-    /// table, 16 -> 32 on the squeeze).
+    /// table, 16 -> 32 and 4 -> 3 on the squeeze against the reference).
     static constexpr double radius_extrapolation = 2.;
+    /// But not below 3 cells: at a/2 the method's own squeeze of two cylinders explodes once
+    /// the gap is below a cell (200 times the exact force at g = a/4, prescribed motion), the
+    /// two bodies' constraints acting on the same cells; no correction can mend that.
+    static constexpr double smallest_radius_in_cells = 3.;
 
   private:
     /// c(g) of one geometry: R the reduced radius, @p kappa its next-order term, a_eq the
