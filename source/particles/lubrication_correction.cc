@@ -46,7 +46,8 @@ namespace dlmfd
             throw InputError("resolved lubrication table: <" + line + "> is not " + header);
           }
         if (!(value[1] > 0.) || !(value[0] > 0.) || !std::isfinite(value[3]))
-          throw InputError("resolved lubrication table: <" + line + "> needs a_over_h > 0, pi > 0, a finite resistance");
+          throw InputError("resolved lubrication table: <" + line +
+                           "> needs a_over_h > 0, pi > 0, a finite resistance");
         curves[geometry][value[0]][value[1]].emplace_back(value[2], value[3]);
       }
     for (auto &[geometry, by_radius] : curves)
@@ -214,9 +215,9 @@ namespace dlmfd
         char m[600];
         std::snprintf(m, sizeof(m),
                       "collision model = soft contact: the lubrication correction is calibrated for radii of %g to "
-                      "%g cells (tabulated %g to %g), this case has %.3g (%s); calibrate it (bench/lubrication_calibration "
-                      "--radii-in-cells, then set particles/collisions/lubrication calibration table), or set "
-                      "particles/collisions/lubrication activation gap = 0",
+                      "%g cells (tabulated %g to %g), this case has %.3g (%s); calibrate it "
+                      "(bench/lubrication_calibration --radii-in-cells, then set particles/collisions/lubrication "
+                      "calibration table), or set particles/collisions/lubrication activation gap = 0",
                       smallest, hi * radius_extrapolation, lo, hi, A, normal.c_str());
         throw InputError(m);
       }
@@ -248,7 +249,8 @@ namespace dlmfd
         c.squeeze = at.squeeze * (squeeze_form(R, g, kappa) - squeeze_form(R, ga, kappa)) /
                     (squeeze_form(s * R, g, kappa) - squeeze_form(s * R, ga, kappa));
         if (g < gs)
-          c.shear = at.shear * (shear_form(R, g) - shear_form(R, gs)) / (shear_form(s * R, g) - shear_form(s * R, gs));
+          c.shear = at.shear * (shear_form(R, g) - shear_form(R, gs)) /
+                    (shear_form(s * R, g) - shear_form(s * R, gs));
       }
     // where the resolved part rises faster than the thin-gap form (its noise as the bodies
     // cross the cells), the correction adds nothing: it never removes resistance

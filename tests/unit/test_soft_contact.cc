@@ -487,7 +487,7 @@ TEST(LubricationCorrection, CarriedBeyondTheTableByTheThinGapScaling)
   std::getline(in, line);
   only_8 = line + "\n";
   while (std::getline(in, line))
-    if (line.find(",8,") != std::string::npos)
+    if (const auto comma = line.find(','); line.compare(comma, 3, ",8,") == 0)
       only_8 += line + "\n";
   const ResolvedResistance shipped(whole.str()), radius_8(only_8);
   ASSERT_EQ(radius_8.radii("pair_normal"), std::make_pair(8., 8.));
@@ -519,10 +519,24 @@ TEST(LubricationCorrection, CarriedBeyondTheTableByTheThinGapScaling)
             }
     }
   EXPECT_LT(sum / n, 0.06) << "largest " << largest;
-  // the range: a factor 2 beyond the table's radii, not more; inside it the table itself
-  const LubricationCorrection h_16(c, a / 16, mu, 0.01, radius_8);
-  EXPECT_NO_THROW(h_16.check_radius(a));       // 16 cells
-  EXPECT_THROW(h_16.check_radius(1.1 * a), InputError); // 17.6
-  EXPECT_NO_THROW(h_16.check_radius(a / 4));   // 4 cells
-  EXPECT_THROW(h_16.check_radius(a / 4.4), InputError); // 3.6
+  // carried up, the correction starts at the tabulated radius's activation gap in cells
+  // (16 cells = a here), continuous there
+  const LubricationCorrection up(c, a / 16, mu, 0.01, radius_8);
+  EXPECT_EQ(up.pair(a, a, a, {0.1, 0.}).squeeze, 0.);
+  EXPECT_LT(up.pair(a, a, a * (1. - 1e-9), {0.1, 0.}).squeeze, 1e-6);
+  EXPECT_GT(up.pair(a, a, 0.9 * a, {0.1, 0.}).squeeze, 0.);
+  // the range: a factor 2 above the table's radii and down to 3 cells (or a factor 2)
+  EXPECT_NO_THROW(up.check_radius(a));                // 16 cells
+  EXPECT_THROW(up.check_radius(1.1 * a), InputError); // 17.6
+  EXPECT_NO_THROW(up.check_radius(a / 4));            // 4 cells
+  EXPECT_THROW(up.check_radius(a / 4.4), InputError); // 3.6
+  for (const auto &[cells, inside] : {std::make_pair(3., true), std::make_pair(2.9, false),
+                                      std::make_pair(32., true), std::make_pair(33., false)})
+    {
+      const LubricationCorrection at(c, a / cells, mu, 0.01, shipped);
+      if (inside)
+        EXPECT_NO_THROW(at.check_radius(a)) << cells;
+      else
+        EXPECT_THROW(at.check_radius(a), InputError) << cells;
+    }
 }

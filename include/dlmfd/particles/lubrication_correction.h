@@ -39,9 +39,10 @@
 // section 11, the cylinder settling between two walls).
 //
 // Radii beyond the table's (up to a factor radius_extrapolation above it,
-// down to smallest_radius_in_cells below) take the correction of the nearest tabulated radius at the same gap
-// in cells and the same Pi, scaled by the ratio of the two radii's thin-gap
-// changes, both from the smaller of the two activation gaps (in cells):
+// down to smallest_radius_in_cells below) take the correction of the
+// nearest tabulated radius at the same gap in cells and the same Pi, scaled
+// by the ratio of the two radii's thin-gap changes, both from the smaller
+// of the two activation gaps (in cells):
 //
 //   c(a, g) = c(a*, g) [S(a, g) - S(a, g*)] / [S(a*, g) - S(a*, g*)].
 //
@@ -49,8 +50,8 @@
 // gap in cells and on Pi, not on the radius: the Reynolds film of a larger
 // cylinder is the same film at the same gap in cells, stretched along the
 // surface, where the mesh resolves it (measured on the table, a/h = 4, 8 and
-// 16, and on the squeeze at a/32 against the reference: doc/verification.md
-// section 11).
+// 16, and on the squeeze at a/3 and a/32 against the reference:
+// doc/verification.md section 11).
 //
 // The two coefficients enter the contact-point form of the thin-gap
 // resistance (collision_model.cc): c_n multiplies the closing speed, c_s the
@@ -161,7 +162,7 @@ namespace dlmfd
     Coefficients tabulated(double R, double g, double g_a, double g_s, const Motion &motion,
                            const std::string &normal, double kappa, double a_eq) const;
     /// The tabulated radius (a/h) a correction of @p a_eq is taken from; throws InputError
-    /// beyond radius_extrapolation.
+    /// below smallest_radius_in_cells and above radius_extrapolation times the largest.
     double calibrated_radius(double a_eq, const std::string &normal) const;
 
     ResolvedResistance resolved;
