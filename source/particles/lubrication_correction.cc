@@ -176,7 +176,17 @@ namespace dlmfd
     , epsilon_r(parameters.roughness_gap)
     , nu_dt_over_h2(mu * dt / (h * h))
     , dt_over_h(dt / h)
-  {}
+  {
+    pair_radii = tabulated_radii("pair_normal");
+    wall_radii = tabulated_radii("wall_normal");
+  }
+
+  LubricationCorrection::TabulatedRadii LubricationCorrection::tabulated_radii(const std::string &normal) const
+  {
+    const auto [lo_n, hi_n] = resolved.radii(normal);
+    const auto [lo_s, hi_s] = resolved.radii("wall_tangential");
+    return {std::max(lo_n, lo_s), std::min(hi_n, hi_s)};
+  }
 
   double LubricationCorrection::squeeze_form(const double R, const double gap, const double kappa)
   {
@@ -206,9 +216,8 @@ namespace dlmfd
 
   double LubricationCorrection::calibrated_radius(const double a_eq, const std::string &normal) const
   {
-    const auto [lo_n, hi_n] = resolved.radii(normal);
-    const auto [lo_s, hi_s] = resolved.radii("wall_tangential");
-    const double lo = std::max(lo_n, lo_s), hi = std::min(hi_n, hi_s), A = a_eq / h;
+    const auto  &radii = normal == "pair_normal" ? pair_radii : wall_radii;
+    const double lo = radii.smallest, hi = radii.largest, A = a_eq / h;
     const double smallest = std::max(lo / radius_extrapolation, smallest_radius_in_cells);
     if (A < smallest * (1. - 1e-12) || A > hi * radius_extrapolation * (1. + 1e-12))
       {

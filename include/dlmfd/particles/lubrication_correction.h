@@ -143,12 +143,11 @@ namespace dlmfd
     /// F = 4 pi mu V / (alpha - tanh alpha), cosh alpha = 1 + g/a (Jeffrey & Onishi, 1981).
     static constexpr double wall_next_order = 21. / 20.;
     /// How far beyond the table's radii the correction is carried by the thin-gap scaling
-    /// (above): the factor of 2 it was checked over (a/h = 8 -> 4 and 8 -> 16 on the
-    /// table, 16 -> 32 and 4 -> 3 on the squeeze against the reference).
+    /// (above): the factor it was checked over (doc/verification.md 11).
     static constexpr double radius_extrapolation = 2.;
     /// But not below 3 cells: at a/2 the method's own squeeze of two cylinders explodes once
-    /// the gap is below a cell (200 times the exact force at g = a/4, prescribed motion), the
-    /// two bodies' constraints acting on the same cells; no correction can mend that.
+    /// the gap is below a cell, the two bodies' constraints acting on the same cells; no
+    /// correction can mend that.
     static constexpr double smallest_radius_in_cells = 3.;
 
   private:
@@ -165,7 +164,16 @@ namespace dlmfd
     /// below smallest_radius_in_cells and above radius_extrapolation times the largest.
     double calibrated_radius(double a_eq, const std::string &normal) const;
 
+    /// The tabulated a/h of a normal geometry and the wall's sliding (which every
+    /// correction uses), both.
+    struct TabulatedRadii
+    {
+      double smallest, largest;
+    };
+    TabulatedRadii tabulated_radii(const std::string &normal) const;
+
     ResolvedResistance resolved;
+    TabulatedRadii     pair_radii, wall_radii;
     double             h, mu, activation, shear_activation, epsilon_r;
     double             nu_dt_over_h2, dt_over_h;
   };
