@@ -8,7 +8,7 @@
 // Re = 0.1 calibration alone the Re = 1 total was 30 % high at a/4. The short runs start at g =
 // 1.5a (at Re = 0.1 the full run's totals from g = a/2 down to 0.4 %). A third run at h = a/3, below the
 // table's radii (4 to 16 cells), takes the correction carried from a/4 by the thin-gap scaling: within 3 %
-// (bench/squeeze_reference --cells 6 --start 1.5: 2.0 % at most). The same digits on 1 and 2 ranks.
+// (doc/verification.md 11, "Radii beyond the table"). The same digits on 1 and 2 ranks.
 #include <dlmfd/simulation/simulation.h>
 
 #include "../tests.h"

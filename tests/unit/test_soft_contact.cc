@@ -477,8 +477,8 @@ TEST(LubricationCorrection, CarriedBeyondTheTableByTheThinGapScaling)
   // and 16), against the shipped columns of those radii: the squeeze correction of a pair
   // and of a wall at 0.25 to 2 cells and Pi = 0.01 to 1 (by the closing speed), its error
   // in units of the thin-gap change from the activation gap (2a) down, which the total
-  // force is made of near contact. Measured: at most 0.16 (the wall at a/4, Pi = 1, two
-  // cells), 0.043 on average.
+  // force is made of near contact (the measured figures: doc/verification.md 11, "Radii
+  // beyond the table").
   std::ifstream     file(DLMFD_RESOLVED_LUBRICATION_TABLE);
   std::stringstream whole;
   whole << file.rdbuf();
