@@ -503,7 +503,7 @@ namespace dlmfd
                       "duration, friction coefficient) sub-stepped inside the fluid step, plus the "
                       "lubrication the mesh misses (the thin-gap resistance minus the resolved one measured "
                       "for this h/a, time step and closing speed; particles of 3 to 32 cells in radius), "
-                      "frozen below the roughness gap; "
+                      "frozen below the roughness gap and off in contact; "
                       "lubrication = the paper's (Section 3.3) unresolved lubrication force (73) of 2D cylinders, cut off at "
                       "r_0, plus the short-range repulsive force F^sP; repulsive force = the artificial "
                       "force of Glowinski et al. (2001); none = an overlap stops the run. Solved "
@@ -551,8 +551,9 @@ namespace dlmfd
                       "form describes the change of the sliding resistance from about a radius down; above it, "
                       "it would add resistance the mesh resolves (doc/verification.md 11).");
     prm.declare_entry("roughness gap", "5e-3", Patterns::Double(1e-8, 1.),
-                      "soft contact: epsilon_r, in radii: below this gap (and in contact) the lubrication "
-                      "correction keeps its value at epsilon_r (the surface roughness).");
+                      "soft contact: epsilon_r, in radii: below this gap the lubrication correction keeps "
+                      "its value at epsilon_r (the surface roughness); in contact (overlap) it is 0 and the "
+                      "contact law acts alone.");
     prm.declare_entry("lubrication calibration table", "", Patterns::Anything(),
                       "soft contact: a CSV file geometry,a_over_h,pi,gap_over_h,resistance of the resolved "
                       "near-contact resistance (bench/lubrication_calibration --combine writes one) to use "

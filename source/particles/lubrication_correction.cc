@@ -240,6 +240,14 @@ namespace dlmfd
                                                                         const double a_small) const
   {
     Coefficients c;
+    // in contact (overlap) the surfaces touch at their asperities and the film has no
+    // thickness left to drain: the contact law alone acts there, as in Kempe & Froehlich
+    // (2012) and Costa et al. (2015). Frozen through the overlap instead, the resistance
+    // at epsilon_r damps every loaded contact some fifty times above critical, and a bed
+    // creeps at the rate that damping lets its springs take the load (doc/verification.md
+    // section 11, the sedimentation)
+    if (!(gap > 0.))
+      return c;
     const double g_a = activation * a_small, g_s = shear_activation * a_small;
     const double g   = std::max(gap, epsilon_r * a_small);
     if (!(g < g_a))

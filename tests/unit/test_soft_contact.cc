@@ -371,11 +371,15 @@ TEST(LubricationCorrection, ContinuousAtActivationBoundedAtRoughness)
   EXPECT_NEAR(lubrication.pair(a, a, g, still).shear,
               mu * (LubricationCorrection::shear_form(a / 2, g) - LubricationCorrection::shear_form(a / 2, g_a)),
               1e-9);
-  // bounded: below epsilon_r a, and in contact, the value at epsilon_r a
+  // bounded: below epsilon_r a the value at epsilon_r a; in contact (g <= 0) none, the
+  // contact law acts alone
   const auto frozen = lubrication.pair(a, a, 5e-3 * a, still);
   EXPECT_EQ(lubrication.pair(a, a, 1e-6, still).squeeze, frozen.squeeze);
-  EXPECT_EQ(lubrication.pair(a, a, -0.01, still).squeeze, frozen.squeeze);
   EXPECT_GT(frozen.squeeze, lubrication.pair(a, a, 0.01, still).squeeze);
+  EXPECT_EQ(lubrication.pair(a, a, 0., still).squeeze, 0.);
+  EXPECT_EQ(lubrication.pair(a, a, -0.01, still).squeeze, 0.);
+  EXPECT_EQ(lubrication.wall(a, -0.01, still).squeeze, 0.);
+  EXPECT_GT(lubrication.wall(a, 1e-6, still).squeeze, 0.);
   // the thin-gap forms of the reference, and the next-order terms: two equal cylinders 3 pi
   // (a/g)^{3/2} + 16.1 (a/g)^{1/2} per unit mu U at +-U (closing speed 2U), the wall 21/20 g/a
   EXPECT_NEAR(LubricationCorrection::squeeze_form(a, 1e-3), 3 * std::sqrt(2.) * M_PI * std::pow(a / 1e-3, 1.5), 1e-6);

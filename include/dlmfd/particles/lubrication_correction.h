@@ -4,7 +4,7 @@
 //
 //   c(g) = [S(g) - S(g_a)] - [C(g) - C(g_a)]   for g < g_a, 0 beyond,
 //
-// with g frozen at the roughness gap epsilon_r below it (and in contact),
+// with g frozen at the roughness gap epsilon_r below it and 0 in contact (g <= 0),
 // g_a and epsilon_r in radii of the smaller body. S are the 2D thin-gap
 // (Reynolds) forms of two cylinders or a cylinder and a wall
 // (../shared/reference/lubrication_2d.md: squeeze 3 sqrt(2) pi mu
@@ -19,8 +19,8 @@
 // resolved); what the mesh misses below g_a is the change of the near field,
 // which the thin-gap forms describe independently of the box. The
 // correction is 0 at g_a (continuous) and bounded (it takes its value at
-// epsilon_r below it), so no pair can lock and the contact model takes over
-// at g = 0.
+// epsilon_r below it), so no pair can lock, and the contact model takes over
+// at g = 0, where the correction stops (the surfaces touch).
 //
 // The resolved near-contact force depends on the fractional step through
 // Pi = nu V dt^2 / h^3 = (nu dt/h^2)(V dt/h), the viscous spreading and the
