@@ -134,7 +134,10 @@ namespace dlmfd
   }
 
   // One direction: its basis V (V^T P V = diag p, V^T Q V = diag q) and how
-  // V and V^T are applied along the direction to an n_x x n_y array.
+  // V and V^T are applied along the direction to an array of lines: entry k
+  // of line (a, b) at X[a + inner (k + n b)], a < inner, b < outer (inner is
+  // the product of the points of the directions before this one in the
+  // array, outer of those after).
   struct FastDiagonalisation::Line
   {
     enum class Kind
@@ -149,8 +152,7 @@ namespace dlmfd
     std::vector<double> V; // column-major n x n (every kind: for the checks; dense: for the products)
     std::vector<double> p, q;
     fftw_plan           forward = nullptr, backward = nullptr; // V^T and V (up to the pre/post scalings)
-    bool                along_x = true;
-    unsigned int        n_other = 0;
+    unsigned int        inner = 1, outer = 0;
 
     ~Line()
     {
@@ -159,6 +161,8 @@ namespace dlmfd
       if (backward && backward != forward)
         fftw_destroy_plan(backward);
     }
+
+    std::size_t size() const { return std::size_t(inner) * n * outer; }
 
     static const char *name(const Kind k)
     {
@@ -285,13 +289,13 @@ namespace dlmfd
 
     void plan(double *buffer)
     {
-      if (kind == Kind::dense || n_other == 0)
+      if (kind == Kind::dense || outer == 0)
         return;
-      const int      size[1] = {int(n)};
-      const int      howmany = int(n_other);
-      const int      stride  = along_x ? 1 : int(n_other);
-      const int      dist    = along_x ? int(n) : 1;
-      fftw_r2r_kind  kf, kb;
+      // one transform of length n and stride inner per line (a, b): the guru
+      // interface's two loops, over a (stride 1) and over b (stride inner n)
+      const fftw_iodim length     = {int(n), int(inner), int(inner)};
+      const fftw_iodim lines[2]   = {{int(inner), 1, 1}, {int(outer), int(inner * n), int(inner * n)}};
+      fftw_r2r_kind    kf, kb;
       switch (kind)
         {
           case Kind::sine:
@@ -308,24 +312,31 @@ namespace dlmfd
       // FFTW_ESTIMATE: the same algorithm on every machine and run (FFTW_MEASURE
       // would pick by timing, and the last bits of the result with it)
       const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED;
-      forward  = fftw_plan_many_r2r(1, size, howmany, buffer, nullptr, stride, dist, buffer, nullptr, stride, dist,
-                                    &kf, flags);
-      backward = kb == kf ? forward :
-                            fftw_plan_many_r2r(1, size, howmany, buffer, nullptr, stride, dist, buffer, nullptr,
-                                               stride, dist, &kb, flags);
+      forward  = fftw_plan_guru_r2r(1, &length, 2, lines, buffer, buffer, &kf, flags);
+      backward = kb == kf ? forward : fftw_plan_guru_r2r(1, &length, 2, lines, buffer, buffer, &kb, flags);
       AssertThrow(forward && backward, ExcMessage("FastDiagonalisation: FFTW could not plan the transform"));
     }
 
-    // entry k of line l
-    double &at(double *X, const unsigned int k, const unsigned int l) const
+    /// Multiplies entry k of every line by f(k).
+    template <typename Factor>
+    void scale(double *X, const Factor &f) const
     {
-      return along_x ? X[k + std::size_t(n) * l] : X[l + std::size_t(n_other) * k];
+      for (unsigned int b = 0; b < outer; ++b)
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            const double s = f(k);
+            if (s == 1.)
+              continue;
+            double *line = X + std::size_t(inner) * (k + std::size_t(n) * b);
+            for (unsigned int a = 0; a < inner; ++a)
+              line[a] *= s;
+          }
     }
 
     /// X <- V^T X along this direction (work: scratch of the array's size).
     void analysis(double *X, double *work) const
     {
-      if (n_other == 0)
+      if (outer == 0)
         return;
       switch (kind)
         {
@@ -333,11 +344,9 @@ namespace dlmfd
           case Kind::cosine: // V symmetric: V^T = V
             synthesis(X, work);
             return;
-          case Kind::fourier:
+          case Kind::fourier: // FFTW's halfcomplex holds -sum x sin
             fftw_execute_r2r(forward, X, X);
-            for (unsigned int l = 0; l < n_other; ++l)
-              for (unsigned int k = n / 2 + 1; k < n; ++k)
-                at(X, k, l) = -at(X, k, l); // FFTW's halfcomplex holds -sum x sin
+            scale(X, [this](const unsigned int k) { return k > n / 2 ? -1. : 1.; });
             return;
           default:
             dense(X, work, true);
@@ -347,26 +356,21 @@ namespace dlmfd
     /// X <- V X along this direction.
     void synthesis(double *X, double *work) const
     {
-      if (n_other == 0)
+      if (outer == 0)
         return;
       switch (kind)
         {
           case Kind::sine: // RODFT00 is 2 V
             fftw_execute_r2r(forward, X, X);
-            for (std::size_t i = 0; i < std::size_t(n) * n_other; ++i)
+            for (std::size_t i = 0; i < size(); ++i)
               X[i] *= 0.5;
             return;
           case Kind::cosine: // REDFT00 is V with the interior entries doubled
-            for (unsigned int l = 0; l < n_other; ++l)
-              for (unsigned int k = 1; k + 1 < n; ++k)
-                at(X, k, l) *= 0.5;
+            scale(X, [this](const unsigned int k) { return k > 0 && k + 1 < n ? 0.5 : 1.; });
             fftw_execute_r2r(forward, X, X);
             return;
           case Kind::fourier: // HC2R doubles the cos/sin pairs and takes -sin
-            for (unsigned int l = 0; l < n_other; ++l)
-              for (unsigned int k = 1; k < n; ++k)
-                if (2 * k != n)
-                  at(X, k, l) *= (2 * k < n ? 0.5 : -0.5);
+            scale(X, [this](const unsigned int k) { return k == 0 || 2 * k == n ? 1. : (2 * k < n ? 0.5 : -0.5); });
             fftw_execute_r2r(backward, X, X);
             return;
           default:
@@ -376,12 +380,17 @@ namespace dlmfd
 
     void dense(double *X, double *work, const bool transpose) const
     {
-      const blas_int N = n, M = n_other;
-      if (along_x)
-        gemm_(transpose ? 'T' : 'N', 'N', N, M, N, V.data(), N, X, N, work, N);
-      else // X is n_other x n: X V (analysis) or X V^T (synthesis)
-        gemm_('N', transpose ? 'N' : 'T', M, N, N, X, M, V.data(), N, work, M);
-      std::copy(work, work + std::size_t(n) * n_other, X);
+      const blas_int N = n;
+      if (inner == 1) // the lines are the columns of an n x outer matrix: V^T X or V X
+        gemm_(transpose ? 'T' : 'N', 'N', N, blas_int(outer), N, V.data(), N, X, N, work, N);
+      else // per b, an inner x n block whose rows are the lines: X V (analysis) or X V^T (synthesis)
+        for (unsigned int b = 0; b < outer; ++b)
+          {
+            const std::size_t o = std::size_t(inner) * n * b;
+            gemm_('N', transpose ? 'N' : 'T', blas_int(inner), N, N, X + o, blas_int(inner), V.data(), N, work + o,
+                  blas_int(inner));
+          }
+      std::copy(work, work + size(), X);
     }
   };
 
@@ -390,43 +399,68 @@ namespace dlmfd
 
   void FastDiagonalisation::initialize(const LinePencil &x, const LinePencil &y, const double c_, const MPI_Comm comm_)
   {
-    AssertThrow(x.P.m() == x.Q.m() && y.P.m() == y.Q.m() && x.P.m() > 0 && y.P.m() > 0,
-                ExcMessage("FastDiagonalisation: P and Q of a direction must have the same size"));
-    c          = c_;
-    comm       = comm_;
-    rank       = Utilities::MPI::this_mpi_process(comm);
-    n_ranks    = Utilities::MPI::n_mpi_processes(comm);
-    nx         = x.P.m();
-    ny         = y.P.m();
-    x_pencil.P = x.P;
-    x_pencil.Q = x.Q;
-    y_pencil.P = y.P;
-    y_pencil.Q = y.Q;
+    initialize(std::vector<LinePencil>{x, y}, c_, comm_);
+  }
+
+  void FastDiagonalisation::initialize(const std::vector<LinePencil> &directions, const double c_,
+                                       const MPI_Comm comm_)
+  {
+    AssertThrow(directions.size() == 2 || directions.size() == 3,
+                ExcMessage("FastDiagonalisation: two or three directions"));
+    for (const auto &d : directions)
+      AssertThrow(d.P.m() == d.Q.m() && d.P.m() > 0,
+                  ExcMessage("FastDiagonalisation: P and Q of a direction must have the same size"));
+    const unsigned int D = directions.size();
+    c                    = c_;
+    comm                 = comm_;
+    rank                 = Utilities::MPI::this_mpi_process(comm);
+    n_ranks              = Utilities::MPI::n_mpi_processes(comm);
+    pencils              = directions;
+    n.resize(D);
+    for (unsigned int d = 0; d < D; ++d)
+      n[d] = directions[d].P.m();
+    n_last  = n[D - 1];
+    n_first = 1;
+    for (unsigned int d = 0; d + 1 < D; ++d)
+      n_first *= n[d];
     rows_of.resize(n_ranks + 1);
     modes_of.resize(n_ranks + 1);
     for (unsigned int r = 0; r <= n_ranks; ++r)
       {
-        rows_of[r]  = static_cast<unsigned int>((std::size_t(ny) * r) / n_ranks);
-        modes_of[r] = static_cast<unsigned int>((std::size_t(nx) * r) / n_ranks);
+        rows_of[r]  = static_cast<unsigned int>((std::size_t(n_last) * r) / n_ranks);
+        modes_of[r] = static_cast<unsigned int>((std::size_t(n_first) * r) / n_ranks);
       }
     const unsigned int my_rows = rows_of[rank + 1] - rows_of[rank], my_modes = modes_of[rank + 1] - modes_of[rank];
-    work.assign(std::max(std::size_t(nx) * my_rows, std::size_t(ny) * my_modes), 0.);
+    work.assign(std::max(std::size_t(n_first) * my_rows, std::size_t(n_last) * my_modes), 0.);
     std::vector<double> buffer(work.size(), 0.);
 
-    auto make_line = [&](const LinePencil &pencil, const bool along_x) {
-      auto line     = std::make_unique<Line>();
-      line->n       = pencil.P.m();
-      line->along_x = along_x;
-      line->n_other = along_x ? my_rows : my_modes;
-      const Sparse P(pencil.P), Q(pencil.Q);
-      const unsigned int n = line->n;
+    // direction d < D - 1 acts on this rank's rows (inner: the directions before
+    // it, outer: those after it and the rows), the last one on its columns
+    // (inner: the rank's modes, outer: 1)
+    auto make_line = [&](const unsigned int d) {
+      auto line = std::make_unique<Line>();
+      line->n   = n[d];
+      if (d + 1 < D)
+        {
+          line->inner = 1;
+          for (unsigned int e = 0; e < d; ++e)
+            line->inner *= n[e];
+          line->outer = (n_first / (line->inner * n[d])) * my_rows;
+        }
+      else
+        {
+          line->inner = my_modes;
+          line->outer = my_modes > 0 ? 1 : 0;
+        }
+      const Sparse       P(directions[d].P), Q(directions[d].Q);
+      const unsigned int m = line->n;
       // the weights under which the trigonometric bases are orthogonal
-      std::vector<double> ones(n, 1.), cosine_weight(n, 1.);
+      std::vector<double> ones(m, 1.), cosine_weight(m, 1.);
       cosine_weight.front() = cosine_weight.back() = 0.5;
       bool found = false;
       for (const auto kind : {Line::Kind::sine, Line::Kind::cosine, Line::Kind::fourier})
         {
-          if (kind == Line::Kind::cosine && n < 2)
+          if (kind == Line::Kind::cosine && m < 2)
             continue;
           line->make_basis(kind);
           if (line->diagonalises(P, Q, kind == Line::Kind::cosine ? cosine_weight : ones))
@@ -436,28 +470,49 @@ namespace dlmfd
             }
         }
       if (!found)
-        line->make_dense_basis(pencil.P, pencil.Q);
+        line->make_dense_basis(directions[d].P, directions[d].Q);
       line->plan(buffer.data());
       return line;
     };
-    x_line = make_line(x, true);
-    y_line = make_line(y, false);
+    lines.clear();
+    for (unsigned int d = 0; d < D; ++d)
+      lines.push_back(make_line(d));
 
-    // the divisions of this rank's x modes, columns[kk + my_modes j]
-    double largest = 0.;
-    for (unsigned int l = 0; l < ny; ++l)
-      for (unsigned int k = 0; k < nx; ++k)
-        largest = std::max(largest, std::abs(x_line->p[k] * y_line->q[l] + x_line->q[k] * y_line->p[l]));
-    inverse_diagonal.assign(std::size_t(my_modes) * ny, 0.);
-    null_modes = 0;
-    for (unsigned int l = 0; l < ny; ++l)
-      for (unsigned int k = 0; k < nx; ++k)
+    // the eigenvalue of mode (k_0, ..., k_{D-1}): c sum_d p_d prod_{e != d} q_e; the
+    // divisions of this rank's row modes m = k_0 + n_0 (k_1 ...), columns[mm + my_modes l]
+    auto eigenvalue = [&](unsigned int m, const unsigned int l) {
+      unsigned int k[3];
+      for (unsigned int d = 0; d + 1 < D; ++d)
         {
-          const double d    = x_line->p[k] * y_line->q[l] + x_line->q[k] * y_line->p[l];
-          const bool   null = std::abs(d) <= 1e-10 * largest;
+          k[d] = m % n[d];
+          m /= n[d];
+        }
+      k[D - 1] = l;
+      double sum = 0.;
+      for (unsigned int d = 0; d < D; ++d)
+        {
+          double term = lines[d]->p[k[d]];
+          for (unsigned int e = 0; e < D; ++e)
+            if (e != d)
+              term *= lines[e]->q[k[e]];
+          sum += term;
+        }
+      return sum;
+    };
+    double largest = 0.;
+    for (unsigned int l = 0; l < n_last; ++l)
+      for (unsigned int m = 0; m < n_first; ++m)
+        largest = std::max(largest, std::abs(eigenvalue(m, l)));
+    inverse_diagonal.assign(std::size_t(my_modes) * n_last, 0.);
+    null_modes = 0;
+    for (unsigned int l = 0; l < n_last; ++l)
+      for (unsigned int m = 0; m < n_first; ++m)
+        {
+          const double e    = eigenvalue(m, l);
+          const bool   null = std::abs(e) <= 1e-10 * largest;
           null_modes += null;
-          if (!null && k >= modes_of[rank] && k < modes_of[rank + 1])
-            inverse_diagonal[(k - modes_of[rank]) + std::size_t(my_modes) * l] = 1. / (c * d);
+          if (!null && m >= modes_of[rank] && m < modes_of[rank + 1])
+            inverse_diagonal[(m - modes_of[rank]) + std::size_t(my_modes) * l] = 1. / (c * e);
         }
 
     // the transposes: this rank's rows x rank s's modes, and back
@@ -477,8 +532,8 @@ namespace dlmfd
       }
     if (n_ranks > 1)
       {
-        columns.assign(std::size_t(my_modes) * ny, 0.);
-        send.assign(std::max(std::size_t(nx) * my_rows, columns.size()), 0.);
+        columns.assign(std::size_t(my_modes) * n_last, 0.);
+        send.assign(std::max(std::size_t(n_first) * my_rows, columns.size()), 0.);
         receive.assign(send.size(), 0.);
       }
   }
@@ -495,7 +550,7 @@ namespace dlmfd
     for (unsigned int s = 0; s < n_ranks; ++s)
       for (unsigned int jl = 0; jl < my_rows; ++jl)
         for (unsigned int k = modes_of[s]; k < modes_of[s + 1]; ++k)
-          send[k_send++] = rows[k + std::size_t(nx) * jl];
+          send[k_send++] = rows[k + std::size_t(n_first) * jl];
     MPI_Alltoallv(send.data(), rows_to_modes_counts.data(), rows_to_modes_offsets.data(), MPI_DOUBLE, receive.data(),
                   modes_to_rows_counts.data(), modes_to_rows_offsets.data(), MPI_DOUBLE, comm);
     std::size_t k_receive = 0;
@@ -519,26 +574,29 @@ namespace dlmfd
     for (unsigned int s = 0; s < n_ranks; ++s)
       for (unsigned int jl = 0; jl < my_rows; ++jl)
         for (unsigned int k = modes_of[s]; k < modes_of[s + 1]; ++k)
-          rows[k + std::size_t(nx) * jl] = receive[k_receive++];
+          rows[k + std::size_t(n_first) * jl] = receive[k_receive++];
   }
 
   void FastDiagonalisation::solve_rows(std::vector<double> &X) const
   {
     const unsigned int my_rows = rows_of[rank + 1] - rows_of[rank];
-    AssertThrow(X.size() == std::size_t(nx) * my_rows,
+    AssertThrow(X.size() == std::size_t(n_first) * my_rows,
                 ExcMessage("FastDiagonalisation::solve_rows: not this rank's rows"));
-    x_line->analysis(X.data(), work.data());
+    const unsigned int last = lines.size() - 1;
+    for (unsigned int d = 0; d < last; ++d)
+      lines[d]->analysis(X.data(), work.data());
     // one rank: the rows are the columns of all modes (the same layout)
     std::vector<double> &C = n_ranks == 1 ? X : columns;
     if (n_ranks > 1)
       rows_to_modes(X);
-    y_line->analysis(C.data(), work.data());
+    lines[last]->analysis(C.data(), work.data());
     for (std::size_t i = 0; i < C.size(); ++i)
       C[i] *= inverse_diagonal[i];
-    y_line->synthesis(C.data(), work.data());
+    lines[last]->synthesis(C.data(), work.data());
     if (n_ranks > 1)
       modes_to_rows(X);
-    x_line->synthesis(X.data(), work.data());
+    for (unsigned int d = last; d-- > 0;)
+      lines[d]->synthesis(X.data(), work.data());
   }
 
   void FastDiagonalisation::solve(std::vector<double> &X) const
@@ -549,32 +607,39 @@ namespace dlmfd
 
   void FastDiagonalisation::apply(const std::vector<double> &X, std::vector<double> &Y) const
   {
-    // Y = c (P_x X Q_y + Q_x X P_y), X as an n_x x n_y matrix (Q, P symmetric)
-    Y.assign(std::size_t(nx) * ny, 0.);
-    for (unsigned int term = 0; term < 2; ++term)
+    // Y = c sum_d (A_d along d) X with A_d = P for the term's direction, Q for the others
+    const unsigned int D     = n.size();
+    const std::size_t  total = std::size_t(n_first) * n_last;
+    Y.assign(total, 0.);
+    std::vector<double> T, U(total);
+    for (unsigned int term = 0; term < D; ++term)
       {
-        const FullMatrix<double> &A = term == 0 ? x_pencil.P : x_pencil.Q;
-        const FullMatrix<double> &B = term == 0 ? y_pencil.Q : y_pencil.P;
-        for (unsigned int j = 0; j < ny; ++j)
-          for (unsigned int i = 0; i < nx; ++i)
-            {
-              double s = 0.;
-              for (unsigned int jj = 0; jj < ny; ++jj)
-                {
-                  if (B(j, jj) == 0.)
-                    continue;
-                  double t = 0.;
-                  for (unsigned int ii = 0; ii < nx; ++ii)
-                    t += A(i, ii) * X[ii + std::size_t(nx) * jj];
-                  s += t * B(j, jj);
-                }
-              Y[i + std::size_t(nx) * j] += c * s;
-            }
+        T = X;
+        std::size_t inner = 1;
+        for (unsigned int e = 0; e < D; ++e)
+          {
+            const FullMatrix<double> &A     = e == term ? pencils[e].P : pencils[e].Q;
+            const std::size_t         outer = total / (inner * n[e]);
+            std::fill(U.begin(), U.end(), 0.);
+            for (std::size_t b = 0; b < outer; ++b)
+              for (unsigned int k = 0; k < n[e]; ++k)
+                for (unsigned int kk = 0; kk < n[e]; ++kk)
+                  if (A(k, kk) != 0.)
+                    for (std::size_t a = 0; a < inner; ++a)
+                      U[a + inner * (k + n[e] * b)] += A(k, kk) * T[a + inner * (kk + n[e] * b)];
+            std::swap(T, U);
+            inner *= n[e];
+          }
+        for (std::size_t i = 0; i < total; ++i)
+          Y[i] += c * T[i];
       }
   }
 
   std::string FastDiagonalisation::transform_names() const
   {
-    return std::string(Line::name(x_line->kind)) + " x " + Line::name(y_line->kind);
+    std::string names;
+    for (const auto &line : lines)
+      names += (names.empty() ? "" : " x ") + std::string(Line::name(line->kind));
+    return names;
   }
 } // namespace dlmfd

@@ -166,3 +166,86 @@ TEST(FastDiagonalisation, PeriodicPressureOperatorIsDiagonalisedByFourierAndCosi
   EXPECT_EQ(fd.transform_names(), "Fourier x DCT-I");
   EXPECT_LT(consistent_residual(fd), 1e-11);
 }
+
+namespace
+{
+  /// x -> A^+ A x on an array of the three directions' free points.
+  double round_trip(const FastDiagonalisation &fd)
+  {
+    std::size_t total = 1;
+    for (unsigned int d = 0; d < fd.n_directions(); ++d)
+      total *= fd.n_points(d);
+    const std::vector<double> x = pseudo_random(total);
+    std::vector<double>       b;
+    fd.apply(x, b);
+    fd.solve(b);
+    return relative_difference(b, x);
+  }
+} // namespace
+
+TEST(FastDiagonalisation, InvertsTheThreeDimensionalDiffusionOperator)
+{
+  // M/dt + c K in 3D: P = K_1 + M_1/(3 c dt), Q = M_1 per direction; every
+  // kind of end in each position of the array (first, middle, last)
+  const double h = 1. / 8, c = 0.35, dt = 0.01;
+  auto pencil = [&](const unsigned int n, const Ends ends, const bool lumped) {
+    const GridLine line = make_line(n, h, ends);
+    LinePencil     p;
+    p.Q = line_mass(line, lumped);
+    p.P = line_stiffness(line);
+    p.P.add(1. / (3. * c * dt), p.Q);
+    return p;
+  };
+  struct Case
+  {
+    Ends        x, y, z;
+    bool        lumped;
+    std::string names;
+  };
+  const std::vector<Case> cases = {{Ends::fixed, Ends::periodic, Ends::mixed, false, "DST-I x Fourier x dense"},
+                                   {Ends::mixed, Ends::free, Ends::periodic, true, "dense x DCT-I x Fourier"},
+                                   {Ends::periodic, Ends::mixed, Ends::fixed, false, "Fourier x dense x DST-I"},
+                                   {Ends::free, Ends::fixed, Ends::free, true, "DCT-I x DST-I x DCT-I"}};
+  for (const auto &k : cases)
+    {
+      FastDiagonalisation fd;
+      fd.initialize({pencil(7, k.x, k.lumped), pencil(6, k.y, k.lumped), pencil(5, k.z, k.lumped)}, c);
+      EXPECT_EQ(fd.transform_names(), k.names);
+      EXPECT_EQ(fd.n_null_modes(), 0u);
+      EXPECT_LT(round_trip(fd), 1e-12) << k.names;
+    }
+}
+
+TEST(FastDiagonalisation, PseudoInvertsTheThreeDimensionalPressureOperatorWithItsWholeKernel)
+{
+  // B M_L^-1 B^T of Q1-P0 in a closed 6 x 5 x 4 box. Its kernel is larger
+  // than in 2D: the constant, and every mode that is a checkerboard in two
+  // directions, whatever it does in the third ((-1)^(i+j) g(k) and its two
+  // permutations: 4 + 5 + 6 modes, the full 3D checkerboard counted in all
+  // three), 1 + 4 + 5 + 6 - 2 = 14 in all
+  const unsigned int n[3] = {6, 5, 4};
+  std::vector<LinePencil> directions;
+  for (const unsigned int m : n)
+    {
+      const GridLine line = make_line(m, 1. / 6, Ends::fixed);
+      directions.push_back({line_pressure_difference(line), line_pressure_average(line)});
+    }
+  FastDiagonalisation fd;
+  fd.initialize(directions, 1.);
+  EXPECT_EQ(fd.transform_names(), "DCT-I x DCT-I x DCT-I");
+  EXPECT_EQ(fd.n_null_modes(), 14u);
+  std::vector<double> b, x, r;
+  fd.apply(pseudo_random(6 * 5 * 4), b);
+  x = b;
+  fd.solve(x);
+  fd.apply(x, r);
+  EXPECT_LT(relative_difference(r, b), 1e-11);
+  // a two-direction checkerboard times anything along the third is in the kernel
+  std::vector<double> kernel(6 * 5 * 4), image;
+  for (unsigned int k = 0; k < 4; ++k)
+    for (unsigned int j = 0; j < 5; ++j)
+      for (unsigned int i = 0; i < 6; ++i)
+        kernel[i + 6 * (j + 5 * k)] = ((j + k) % 2 ? -1. : 1.) * std::sin(1. + 2.3 * i);
+  fd.apply(kernel, image);
+  EXPECT_LT(largest_entry(image), 1e-12);
+}
