@@ -16,9 +16,8 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-# Spatial dimension the executable is built for. The classes are templates on
-# dim; 2 is the paper's case, 3 is a compile-time switch away.
-set(DLMFD_DIMENSION 2 CACHE STRING "Spatial dimension of the dlmfd executable")
+# The classes are templates on dim, instantiated for 2 and 3 in the one
+# library; a case picks its dimension in the .prm (`set dimension`).
 
 file(GLOB_RECURSE DLMFD_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*/*.cc)
 
@@ -56,7 +55,6 @@ foreach(_build ${DLMFD_BUILD_TYPES})
   target_include_directories(${_lib} PUBLIC ${CMAKE_SOURCE_DIR}/include)
   target_include_directories(${_lib} PRIVATE ${KLU_INCLUDE_DIR} ${FFTW3_INCLUDE_DIR} ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${_lib} ${KLU_LIBRARY} ${FFTW3_LIBRARY})
-  target_compile_definitions(${_lib} PUBLIC DLMFD_DIMENSION=${DLMFD_DIMENSION})
   deal_ii_setup_target(${_lib} ${_build})
 endforeach()
 

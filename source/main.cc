@@ -43,9 +43,11 @@ int main(int argc, char **argv)
   const MPI_Comm                          comm = MPI_COMM_WORLD;
   const bool                               root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
 
-  // Outside the try block: its destructor (MPI-collective timer summaries)
-  // must not run while an exception unwinds.
-  std::unique_ptr<dlmfd::Simulation<DLMFD_DIMENSION>> simulation;
+  // Outside the try block: their destructors (MPI-collective timer summaries)
+  // must not run while an exception unwinds. One of the two, by the case's
+  // `dimension`.
+  std::unique_ptr<dlmfd::Simulation<2>> simulation_2d;
+  std::unique_ptr<dlmfd::Simulation<3>> simulation_3d;
   try
     {
       std::vector<std::string> overrides;
@@ -91,8 +93,16 @@ int main(int argc, char **argv)
       dealii::ParameterHandler prm;
       const dlmfd::Parameters  parameters = dlmfd::read_parameters(prm, file, overrides);
 
-      simulation = std::make_unique<dlmfd::Simulation<DLMFD_DIMENSION>>(parameters, comm, resume);
-      simulation->run();
+      if (parameters.dimension == 3)
+        {
+          simulation_3d = std::make_unique<dlmfd::Simulation<3>>(parameters, comm, resume);
+          simulation_3d->run();
+        }
+      else
+        {
+          simulation_2d = std::make_unique<dlmfd::Simulation<2>>(parameters, comm, resume);
+          simulation_2d->run();
+        }
     }
   catch (const dlmfd::InputError &e)
     {

@@ -20,25 +20,27 @@ namespace dlmfd
   {
     const double max_double = std::numeric_limits<double>::max();
 
-    Tensor<1, 2> parse_vector(const std::string &text, const std::string &entry)
+    /// Two or three components (a 2D case gives x, y; the third is then 0);
+    /// Parameters::check matches them with the dimension.
+    Tensor<1, 3> parse_vector(const std::string &text, const std::string &entry)
     {
       const auto parts = Utilities::split_string_list(text, ',');
-      if (parts.size() != 2)
-        throw InputError("entry <" + entry + "> needs two comma-separated components, got <" +
+      if (parts.size() != 2 && parts.size() != 3)
+        throw InputError("entry <" + entry + "> needs two (2D) or three (3D) comma-separated components, got <" +
                          text + ">");
-      Tensor<1, 2> v;
-      for (unsigned int d = 0; d < 2; ++d)
+      Tensor<1, 3> v;
+      for (unsigned int d = 0; d < parts.size(); ++d)
         v[d] = Utilities::string_to_double(parts[d]);
       return v;
     }
 
-    const std::string vector_pattern_doc = " (two comma-separated numbers: x, y)";
-    Patterns::List    vector_pattern() { return Patterns::List(Patterns::Double(), 2, 2, ","); }
+    const std::string vector_pattern_doc = " (comma-separated numbers: x, y, and z in 3D)";
+    Patterns::List    vector_pattern() { return Patterns::List(Patterns::Double(), 2, 3, ","); }
   } // namespace
 
   const char *side_name(const unsigned int side)
   {
-    static const char *names[n_sides] = {"left", "right", "bottom", "top"};
+    static const char *names[max_sides] = {"left", "right", "bottom", "top", "front", "back"};
     return names[side];
   }
 
@@ -50,6 +52,14 @@ namespace dlmfd
   unsigned int GeometryParameters::n_cells_y() const
   {
     return static_cast<unsigned int>(std::lround(height * cells_per_unit_length));
+  }
+  unsigned int GeometryParameters::n_cells_z() const
+  {
+    return static_cast<unsigned int>(std::lround(depth * cells_per_unit_length));
+  }
+  unsigned int GeometryParameters::n_cells(const unsigned int d) const
+  {
+    return d == 0 ? n_cells_x() : d == 1 ? n_cells_y() : n_cells_z();
   }
 
   bool GeometryParameters::contains_disk(const Point<2> &c, const double r) const
@@ -75,6 +85,8 @@ namespace dlmfd
                       "Length of the box in x (box is [0, length] x [0, height]).");
     prm.declare_entry("height", "1", Patterns::Double(0., max_double),
                       "Height of the box in y.");
+    prm.declare_entry("depth", "1", Patterns::Double(0., max_double),
+                      "3D only: depth of the box in z (the box is [0, length] x [0, height] x [0, depth]).");
     prm.declare_entry("cells per unit length", "32", Patterns::Integer(1, 1 << 16),
                       "Uniform mesh: cells per unit length, h = 1/this. Length and height "
                       "times this must be whole numbers.");
@@ -85,6 +97,9 @@ namespace dlmfd
                       "Periodic bottom/top sides (with periodic in x: a fully periodic box, for the fluid "
                       "at rest or a particle in a periodic array; finite element only). The bottom/top "
                       "boundary conditions are then not used, and there are no plates for k_e, c, k_d.");
+    prm.declare_entry("periodic in z", "false", Patterns::Bool(),
+                      "3D only: periodic front/back sides (z = 0 and z = depth). The front/back boundary "
+                      "conditions are then not used.");
     prm.leave_subsection();
   }
 
@@ -93,9 +108,11 @@ namespace dlmfd
     prm.enter_subsection("geometry");
     length                = prm.get_double("length");
     height                = prm.get_double("height");
+    depth                 = prm.get_double("depth");
     cells_per_unit_length = prm.get_integer("cells per unit length");
     periodic_in_x         = prm.get_bool("periodic in x");
     periodic_in_y         = prm.get_bool("periodic in y");
+    periodic_in_z         = prm.get_bool("periodic in z");
     prm.leave_subsection();
   }
 
@@ -134,7 +151,7 @@ namespace dlmfd
   void BoundaryParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("boundary conditions");
-    for (unsigned int s = 0; s < n_sides; ++s)
+    for (unsigned int s = 0; s < max_sides; ++s) // front and back: 3D only
       {
         prm.enter_subsection(side_name(s));
         prm.declare_entry("velocity", "no-slip", Patterns::Selection("no-slip|moving wall"),
@@ -153,7 +170,7 @@ namespace dlmfd
   void BoundaryParameters::parse_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("boundary conditions");
-    for (unsigned int s = 0; s < n_sides; ++s)
+    for (unsigned int s = 0; s < max_sides; ++s)
       {
         prm.enter_subsection(side_name(s));
         SideCondition &c = sides[s];
@@ -163,7 +180,7 @@ namespace dlmfd
           parse_vector(prm.get("wall velocity"),
                        std::string("boundary conditions/") + side_name(s) + "/wall velocity");
         if (c.velocity == SideCondition::Velocity::no_slip)
-          c.wall_velocity = Tensor<1, 2>();
+          c.wall_velocity = Tensor<1, 3>();
         c.temperature      = prm.get("temperature") == "dirichlet" ?
                                SideCondition::Temperature::dirichlet :
                                SideCondition::Temperature::adiabatic;
@@ -179,11 +196,12 @@ namespace dlmfd
     void declare_fields(ParameterHandler &prm, const std::string &what)
     {
       prm.declare_entry("velocity", "0; 0", Patterns::Anything(),
-                        what + " velocity: two expressions in x, y, t separated by ';'.");
+                        what + " velocity: two expressions in x, y, t separated by ';' (3D: three in x, y, z, "
+                        "t; \"0; 0\" is the zero vector in either).");
       prm.declare_entry("pressure", "0", Patterns::Anything(),
-                        what + " pressure: expression in x, y, t.");
+                        what + " pressure: expression in x, y, t (3D: x, y, z, t).");
       prm.declare_entry("temperature", "0", Patterns::Anything(),
-                        what + " temperature: expression in x, y, t.");
+                        what + " temperature: expression in x, y, t (3D: x, y, z, t).");
     }
     void parse_fields(ParameterHandler &prm, FieldExpressions &f)
     {
@@ -640,7 +658,7 @@ namespace dlmfd
     collocation_outer_ring      = prm.get("collocation outer ring") == "inside" ? CollocationOuterRing::inside :
                                                                                  CollocationOuterRing::on_surface;
     channel_shift_height        = prm.get_double("channel shift height");
-    impulse                     = parse_vector(prm.get("impulse"), "particles/impulse");
+    impulse                     = to_dim<2>(parse_vector(prm.get("impulse"), "particles/impulse")); // particles are 2D
     thermal = prm.get("temperature condition") == "none"                      ? ThermalCondition::none :
               prm.get("temperature condition") == "fixed surface temperature" ?
                                                                                 ThermalCondition::fixed_surface_temperature :
@@ -758,6 +776,9 @@ namespace dlmfd
   // ------------------------------------------------------------ all of them
   void Parameters::declare_parameters(ParameterHandler &prm)
   {
+    prm.declare_entry("dimension", "2", Patterns::Integer(2, 3),
+                      "2 (the paper's) or 3: the box, the fields and their output in that many dimensions "
+                      "(3D: the finite element path without particles).");
     prm.declare_entry("discretisation", "finite element", Patterns::Selection("finite element|finite difference"),
                       "The discretisation of the model: finite element (deal.II, Section 3 in "
                       "weak form, MPI), or finite difference (the paper's half-staggered scheme of "
@@ -780,6 +801,7 @@ namespace dlmfd
   {
     discretisation = prm.get("discretisation") == "finite difference" ? Discretisation::finite_difference :
                                                                         Discretisation::finite_element;
+    dimension      = prm.get_integer("dimension");
     geometry.parse_parameters(prm);
     physics.parse_parameters(prm);
     boundary.parse_parameters(prm);
@@ -792,6 +814,11 @@ namespace dlmfd
     output.parse_parameters(prm);
     particles.parse_parameters(prm, file);
     add_random_particles(geometry, particles.random, particles.particles);
+    // "0; 0", the default of the vector expressions, is the zero vector in 3D too
+    if (dimension == 3)
+      for (std::string *e : {&initial.fields.velocity, &exact.fields.velocity, &sources.momentum_source})
+        if (const auto v = constant_value(*e, 2); v && v->l2_norm() == 0.)
+          *e = "0; 0; 0";
   }
 
   void Parameters::check(const std::string &file) const
@@ -806,33 +833,65 @@ namespace dlmfd
       throw InputError((where.empty() ? "" : where + ": ") + "entry <" + path + entry + ">: " + what);
     };
 
+    const unsigned int dim = dimension;
     auto whole = [](const double x) { return std::abs(x - std::round(x)) < 1e-9 * std::max(1., std::abs(x)); };
-    if (!whole(geometry.length * geometry.cells_per_unit_length))
-      fail({"geometry"}, "length", "length times cells per unit length must be a whole number (uniform square cells)");
-    if (!whole(geometry.height * geometry.cells_per_unit_length))
-      fail({"geometry"}, "height", "height times cells per unit length must be a whole number (uniform square cells)");
+    const char *extent_entry[3] = {"length", "height", "depth"};
+    for (unsigned int d = 0; d < dim; ++d)
+      if (!whole(geometry.extent(d) * geometry.cells_per_unit_length))
+        fail({"geometry"}, extent_entry[d],
+             std::string(extent_entry[d]) + " times cells per unit length must be a whole number (uniform cells)");
     {
       // the velocity unknowns must fit deal.II's global index type (32 bits in Debian's build)
-      const double nx = geometry.length * geometry.cells_per_unit_length;
-      const double ny = geometry.height * geometry.cells_per_unit_length;
-      const double n_velocity_dofs = 2. * (nx + 1.) * (ny + 1.);
+      double n_velocity_dofs = dim;
+      std::string cells;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double n = geometry.extent(d) * geometry.cells_per_unit_length;
+          n_velocity_dofs *= n + 1.;
+          char c[32];
+          std::snprintf(c, sizeof(c), "%s%.0f", d > 0 ? " x " : "", n);
+          cells += c;
+        }
       if (n_velocity_dofs > static_cast<double>(std::numeric_limits<types::global_dof_index>::max()))
         {
-          char m[200];
-          std::snprintf(m, sizeof(m), "%.0f x %.0f cells have %.3g velocity unknowns, beyond deal.II's index range (%.3g)",
-                        nx, ny, n_velocity_dofs, static_cast<double>(std::numeric_limits<types::global_dof_index>::max()));
+          char m[240];
+          std::snprintf(m, sizeof(m), "%s cells have %.3g velocity unknowns, beyond deal.II's index range (%.3g)",
+                        cells.c_str(), n_velocity_dofs,
+                        static_cast<double>(std::numeric_limits<types::global_dof_index>::max()));
           fail({"geometry"}, "cells per unit length", m);
         }
     }
-    if (geometry.n_cells_x() < 2 || geometry.n_cells_y() < 2)
-      fail({"geometry"}, "cells per unit length", "the mesh needs at least 2 cells in each direction");
+    for (unsigned int d = 0; d < dim; ++d)
+      if (geometry.n_cells(d) < 2)
+        fail({"geometry"}, "cells per unit length", "the mesh needs at least 2 cells in each direction");
+    if (dim == 3)
+      {
+        if (discretisation == Discretisation::finite_difference)
+          fail({}, "discretisation", "the finite-difference path is 2D (dimension = 2); in 3D use finite element");
+        if (!particles.particles.empty())
+          fail({"particles"}, particles.random.number > 0 || particles.random.area_fraction > 0. ? "random suspension" :
+                                                                                                  "particles",
+               "particles are 2D so far: a 3D case runs the fluid and the temperature without particles");
+      }
+    else
+      {
+        // a third component of a vector entry belongs to a 3D case
+        if (physics.gravity_direction[2] != 0.)
+          fail({"physics"}, "gravity direction", "a third component needs dimension = 3");
+        for (unsigned int side = 0; side < max_sides; ++side)
+          if (boundary.sides[side].wall_velocity[2] != 0.)
+            fail({"boundary conditions", side_name(side)}, "wall velocity", "a third component needs dimension = 3");
+      }
     // every expression, also one the run would not evaluate (an exact
     // solution that is not enabled): a typo is reported before the set-up
     auto expression = [&](const std::string &sub, const std::string &entry, const std::string &value,
                           const unsigned int n_components) {
       try
         {
-          make_function<2>(value, n_components, sub + "/" + entry);
+          if (dim == 2)
+            make_function<2>(value, n_components, sub + "/" + entry);
+          else
+            make_function<3>(value, n_components, sub + "/" + entry);
         }
       catch (const InputError &e)
         {
@@ -845,11 +904,11 @@ namespace dlmfd
     for (const auto &[sub, fields] : {std::make_pair("initial conditions", &initial.fields),
                                       std::make_pair("exact solution", &exact.fields)})
       {
-        expression(sub, "velocity", fields->velocity, 2);
+        expression(sub, "velocity", fields->velocity, dim);
         expression(sub, "pressure", fields->pressure, 1);
         expression(sub, "temperature", fields->temperature, 1);
       }
-    expression("sources", "momentum source", sources.momentum_source, 2);
+    expression("sources", "momentum source", sources.momentum_source, dim);
     expression("sources", "heat source", sources.heat_source, 1);
     if (discretisation == Discretisation::finite_difference && geometry.periodic_in_y)
       fail({"geometry"}, "periodic in y", "the finite-difference path is periodic in x only");

@@ -128,7 +128,7 @@ namespace dlmfd
     // (52) for every free particle: K (V^{n+1} - V^n)/dt = F - R^T lambda^{n+1}
     const auto  &pp    = parameters.particles;
     const auto  &phys  = parameters.physics;
-    const auto  &g_hat = phys.gravity_direction;
+    const Tensor<1, 2> g_hat = to_dim<2>(phys.gravity_direction);
     const double beta  = (pp.density_ratio * pp.thermal_expansion_ratio - 1.) * phys.buoyancy_coefficient();
 
     // int_P T and int_P T g.(e_z x r) at 3/2 T^n - 1/2 T^{n-1}, from the scalar disk mesh

@@ -757,7 +757,7 @@ namespace dlmfd
     T_s_new = T_s;
   }
 
-  std::array<double, 4> SolidTemperature::multiplier_wall_nusselt_numbers() const
+  std::array<double, max_sides> SolidTemperature::multiplier_wall_nusselt_numbers() const
   {
     if (lambda_of_fluid_step.size() != lambda.size())
       return {};

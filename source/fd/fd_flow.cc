@@ -191,7 +191,7 @@ namespace dlmfd::fd
                                             std::vector<double> &ry) const
   {
     const double       c_buoy = parameters.physics.buoyancy_coefficient();
-    const Tensor<1, 2> g_hat  = parameters.physics.gravity_direction / parameters.physics.gravity_direction.norm();
+    const Tensor<1, 2> g_hat  = to_dim<2>(parameters.physics.gravity_direction) / parameters.physics.gravity_direction.norm();
     convection(*velocity_grid, velocity_layout, vx, vy, vx, rx);
     convection(*velocity_grid, velocity_layout, vx, vy, vy, ry);
     for (unsigned int k = 0; k < rx.size(); ++k)

@@ -207,16 +207,16 @@ namespace dlmfd::fd
     return residual;
   }
 
-  std::array<double, 4> FiniteDifferenceTemperature::wall_nusselt_numbers() const
+  std::array<double, max_sides> FiniteDifferenceTemperature::wall_nusselt_numbers() const
   {
     if (T.empty())
       return {};
     return wall_nusselt_numbers(wall_residual());
   }
 
-  std::array<double, 4> FiniteDifferenceTemperature::wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &residual) const
+  std::array<double, max_sides> FiniteDifferenceTemperature::wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &residual) const
   {
-    std::array<double, 4> nusselt{};
+    std::array<double, max_sides> nusselt{}; // the four sides of the 2D box
     for (unsigned int s = 0; s < n_sides; ++s)
       {
         double flux = 0;

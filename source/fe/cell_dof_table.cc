@@ -52,4 +52,5 @@ namespace dlmfd
   }
 
   template class CellDofTable<2>;
+  template class CellDofTable<3>;
 } // namespace dlmfd

@@ -48,4 +48,5 @@ namespace dlmfd
   }
 
   template CellMatrices cell_matrices(const DoFHandler<2> &, const Quadrature<2> &, const Quadrature<2> &);
+  template CellMatrices cell_matrices(const DoFHandler<3> &, const Quadrature<3> &, const Quadrature<3> &);
 } // namespace dlmfd

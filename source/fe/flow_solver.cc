@@ -199,6 +199,13 @@ namespace dlmfd
   template <int dim>
   void FlowSolver<dim>::find_pressure_null_space()
   {
+    if constexpr (dim == 3)
+      {
+        // the kernel has 3n - 1 modes in a closed n^3 box: applied in its
+        // structured form, never stored (fe/pressure_kernel.h)
+        kernel = std::make_unique<PressureKernel<dim>>(dof_p, mesh, gradient, owned_u);
+        return;
+      }
     const MPI_Comm                comm = mesh.communicator();
     const double                  h    = mesh.cell_size();
     TrilinosWrappers::MPI::Vector constant(owned_p, comm), checkerboard(owned_p, comm);
@@ -239,6 +246,8 @@ namespace dlmfd
   template <int dim>
   void FlowSolver<dim>::remove_null_space(TrilinosWrappers::MPI::Vector &v) const
   {
+    if (kernel)
+      kernel->remove_from(v);
     for (const auto &z : null_space)
       v.add(-(v * z), z);
   }
@@ -515,4 +524,5 @@ namespace dlmfd
   }
 
   template class FlowSolver<2>;
+  template class FlowSolver<3>;
 } // namespace dlmfd

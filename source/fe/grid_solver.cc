@@ -4,6 +4,7 @@
 #include <deal.II/fe/fe.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -12,8 +13,6 @@ namespace dlmfd
   template <int dim>
   struct GridSolverBuilder
   {
-    static_assert(dim == 2, "the fast diagonalisation is written for 2D boxes");
-
     const FluidMesh<dim> &mesh;
     MPI_Comm              comm;
     double                h = 1.;
@@ -47,14 +46,17 @@ namespace dlmfd
         }
     }
 
-    /// Whether the mesh is the full uniform box of n_cells[0] x n_cells[1] cells.
+    /// Whether the mesh is the full uniform box of n_cells[0] x ... cells.
     bool is_uniform_box() const
     {
-      return mesh.triangulation().n_global_active_cells() == std::size_t(n_cells[0]) * n_cells[1];
+      std::size_t n = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+        n *= n_cells[d];
+      return mesh.triangulation().n_global_active_cells() == n;
     }
 
     /// The grid index of a point on the nodes (or, shifted by h/2, cells).
-    bool grid_index(const Point<dim> &x, const double shift, unsigned int (&ij)[dim]) const
+    bool grid_index(const Point<dim> &x, const double shift, std::array<unsigned int, dim> &ij) const
     {
       for (unsigned int d = 0; d < dim; ++d)
         {
@@ -67,11 +69,31 @@ namespace dlmfd
       return true;
     }
 
+    /// The flat index of grid point ij among the points n[0] x n[1] ..., the first fastest.
+    static std::size_t flat(const std::array<unsigned int, dim> &ij, const std::array<unsigned int, dim> &n)
+    {
+      std::size_t k = 0;
+      for (unsigned int d = dim; d-- > 0;)
+        k = k * n[d] + ij[d];
+      return k;
+    }
+
+    /// (index within the row, row) of a point ij among the free points of the lines.
+    static std::pair<unsigned int, unsigned int> row_position(const std::array<unsigned int, dim> &ij,
+                                                              const std::array<GridLine, dim> &lines)
+    {
+      unsigned int in_row = 0;
+      for (unsigned int d = dim - 1; d-- > 0;)
+        in_row = in_row * lines[d].n_free() + unsigned(lines[d].free_index[ij[d]]);
+      return {in_row, unsigned(lines[dim - 1].free_index[ij[dim - 1]])};
+    }
+
     struct NodalDof
     {
-      types::global_dof_index dof;
-      unsigned int            component, i, j;
-      bool                    free;
+      types::global_dof_index       dof;
+      unsigned int                  component;
+      std::array<unsigned int, dim> ij;
+      bool                          free;
     };
 
     /// The owned DoFs of a Q1 field with their nodes, and per component the
@@ -79,20 +101,29 @@ namespace dlmfd
     bool nodal_layout(const DoFHandler<dim> &dofs, const AffineConstraints<double> &constraints,
                       std::vector<NodalDof> &owned_dofs, std::vector<std::array<GridLine, dim>> &lines) const
     {
-      const unsigned int n_comp = dofs.get_fe().n_components();
-      const IndexSet    &owned  = dofs.locally_owned_dofs();
-      const unsigned int nx = n_cells[0] + 1, ny = n_cells[1] + 1;
+      const unsigned int            n_comp = dofs.get_fe().n_components();
+      const IndexSet               &owned  = dofs.locally_owned_dofs();
+      std::array<unsigned int, dim> n_nodes;
+      std::size_t                   n_total = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          n_nodes[d] = n_cells[d] + 1;
+          n_total *= n_nodes[d];
+        }
       // per component and node: 0 not seen, 1 free, 2 constrained
-      std::vector<int>  flags(std::size_t(n_comp) * nx * ny, 0);
+      std::vector<int>  flags(std::size_t(n_comp) * n_total, 0);
       std::vector<bool> seen(owned.n_elements(), false);
       owned_dofs.clear();
       for (const auto &cell : dofs.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned int v : cell->vertex_indices())
             {
-              unsigned int ij[dim];
-              if (!grid_index(cell->vertex(v), 0., ij) || ij[0] >= nx || ij[1] >= ny)
+              std::array<unsigned int, dim> ij;
+              if (!grid_index(cell->vertex(v), 0., ij))
                 return false;
+              for (unsigned int d = 0; d < dim; ++d)
+                if (ij[d] >= n_nodes[d])
+                  return false;
               for (unsigned int c = 0; c < n_comp; ++c)
                 {
                   const types::global_dof_index dof = cell->vertex_dof_index(v, c);
@@ -100,8 +131,8 @@ namespace dlmfd
                     continue;
                   seen[owned.index_within_set(dof)] = true;
                   const bool free = !constraints.is_constrained(dof);
-                  owned_dofs.push_back({dof, c, ij[0], ij[1], free});
-                  flags[(std::size_t(c) * ny + ij[1]) * nx + ij[0]] = free ? 1 : 2;
+                  owned_dofs.push_back({dof, c, ij, free});
+                  flags[std::size_t(c) * n_total + flat(ij, n_nodes)] = free ? 1 : 2;
                 }
             }
       MPI_Allreduce(MPI_IN_PLACE, flags.data(), int(flags.size()), MPI_INT, MPI_MAX, comm);
@@ -109,27 +140,45 @@ namespace dlmfd
       lines.assign(n_comp, {});
       for (unsigned int c = 0; c < n_comp; ++c)
         {
-          auto flag = [&](unsigned int i, unsigned int j) { return flags[(std::size_t(c) * ny + j) * nx + i]; };
-          std::vector<bool> fx(nx, false), fy(ny, false);
-          for (unsigned int j = 0; j < ny; ++j)
-            for (unsigned int i = 0; i < nx; ++i)
-              {
-                if (flag(i, j) == 0)
-                  return false; // a node no rank owns: not the box we think
-                if (flag(i, j) == 1)
-                  fx[i] = fy[j] = true;
-              }
-          for (unsigned int j = 0; j < ny; ++j)
-            for (unsigned int i = 0; i < nx; ++i)
-              if ((flag(i, j) == 1) != (fx[i] && fy[j]))
+          const int *flag = flags.data() + std::size_t(c) * n_total;
+          // a direction's free node indices: those on which some free node lies
+          std::array<std::vector<bool>, dim> free_along;
+          for (unsigned int d = 0; d < dim; ++d)
+            free_along[d].assign(n_nodes[d], false);
+          std::array<unsigned int, dim> ij{};
+          for (std::size_t k = 0; k < n_total; ++k)
+            {
+              std::size_t r = k;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  ij[d] = r % n_nodes[d];
+                  r /= n_nodes[d];
+                }
+              if (flag[k] == 0)
+                return false; // a node no rank owns: not the box we think
+              if (flag[k] == 1)
+                for (unsigned int d = 0; d < dim; ++d)
+                  free_along[d][ij[d]] = true;
+            }
+          for (std::size_t k = 0; k < n_total; ++k)
+            {
+              std::size_t r       = k;
+              bool        product = true;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  product = product && free_along[d][r % n_nodes[d]];
+                  r /= n_nodes[d];
+                }
+              if ((flag[k] == 1) != product)
                 return false; // the free nodes are not a tensor product
+            }
           for (unsigned int d = 0; d < dim; ++d)
             {
-              const std::vector<bool> &f    = d == 0 ? fx : fy;
+              const std::vector<bool> &f    = free_along[d];
               GridLine                &line = lines[c][d];
               line.n_cells                  = n_cells[d];
               line.h                        = h;
-              line.periodic = d == 0 ? mesh.periodic_in_x() : mesh.periodic_in_y();
+              line.periodic                 = mesh.periodic(d);
               line.free_index.assign(n_cells[d] + 1, -1);
               int k = 0;
               for (unsigned int i = 0; i <= n_cells[d]; ++i)
@@ -157,7 +206,7 @@ namespace dlmfd
       // the free DoFs, grouped by the rank that holds their row
       std::vector<unsigned int> dest(solver.owned_free.size());
       for (std::size_t k = 0; k < dest.size(); ++k)
-        dest[k] = solver.blocks[solver.owned_free[k].block]->row_owner(solver.owned_free[k].j);
+        dest[k] = solver.blocks[solver.owned_free[k].block]->row_owner(solver.owned_free[k].row);
       solver.send_order.resize(dest.size());
       for (std::size_t k = 0; k < dest.size(); ++k)
         solver.send_order[k] = k;
@@ -183,7 +232,7 @@ namespace dlmfd
           const auto &f  = solver.owned_free[k];
           const auto &fd = *solver.blocks[f.block];
           targets.push_back(f.block);
-          targets.push_back(f.i + fd.n_x() * (f.j - fd.row_begin(dest[k])));
+          targets.push_back(f.in_row + fd.row_size() * (f.row - fd.row_begin(dest[k])));
         }
       std::vector<int> send2(n_ranks), offs2(n_ranks), receive2(n_ranks), roffs2(n_ranks);
       for (unsigned int r = 0; r < n_ranks; ++r)
@@ -207,7 +256,7 @@ namespace dlmfd
         {
           const auto &fd = *solver.blocks[b];
           const auto  me = fd.this_rank();
-          solver.rows[b].assign(std::size_t(fd.n_x()) * (fd.row_begin(me + 1) - fd.row_begin(me)), 0.);
+          solver.rows[b].assign(std::size_t(fd.row_size()) * (fd.row_begin(me + 1) - fd.row_begin(me)), 0.);
         }
     }
   };
@@ -227,20 +276,20 @@ namespace dlmfd
       return nullptr;
 
     std::unique_ptr<GridSolver> solver(new GridSolver());
-    // M/dt + c (K_x M_y + M_x K_y) = c ((K + M/(2 c dt))_x M_y + M_x (K + M/(2 c dt))_y)
+    // M/dt + c sum_d K_d prod_{e != d} M_e = c sum_d (K + M/(dim c dt))_d prod_{e != d} M_e
     // exactly when the stiffness' transverse mass is the mass (Gauss and
     // consistent, or trapezoidal and lumped); else M stands in for it
     for (const auto &l : lines)
       {
-        LinePencil pencil[dim];
+        std::vector<LinePencil> pencil(dim);
         for (unsigned int d = 0; d < dim; ++d)
           {
             pencil[d].Q = line_mass(l[d], lumped_mass);
             pencil[d].P = line_stiffness(l[d]);
-            pencil[d].P.add(1. / (2. * c * dt), pencil[d].Q);
+            pencil[d].P.add(1. / (dim * c * dt), pencil[d].Q);
           }
         solver->blocks.push_back(std::make_unique<FastDiagonalisation>());
-        solver->blocks.back()->initialize(pencil[0], pencil[1], c, mesh.communicator());
+        solver->blocks.back()->initialize(pencil, c, mesh.communicator());
       }
     const IndexSet &owned = dofs.locally_owned_dofs();
     for (const auto &n : nodal)
@@ -248,8 +297,8 @@ namespace dlmfd
         const unsigned int local = owned.index_within_set(n.dof);
         if (n.free)
           {
-            const GridLine &lx = lines[n.component][0], &ly = lines[n.component][1];
-            solver->owned_free.push_back({local, n.component, unsigned(lx.free_index[n.i]), unsigned(ly.free_index[n.j])});
+            const auto [in_row, row] = GridSolverBuilder<dim>::row_position(n.ij, lines[n.component]);
+            solver->owned_free.push_back({local, n.component, in_row, row});
           }
         else
           solver->owned_fixed.emplace_back(local, 1. / A.diag_element(n.dof));
@@ -273,16 +322,25 @@ namespace dlmfd
     if (!Utilities::MPI::min(ok ? 1 : 0, mesh.communicator()))
       return nullptr;
 
-    // S = sum_d B_d M_L^-1 B_d^T, B_x = D_x (x) W_y, B_y = W_x (x) D_y:
-    // S = L_x(u) (x) N_y(u) + N_x(v) (x) L_y(v), L = D M_L^-1 D^T, N = W M_L^-1 W^T
-    LinePencil x, y;
-    x.P = line_pressure_difference(lines[0][0]);
-    x.Q = line_pressure_average(lines[1][0]);
-    y.P = line_pressure_difference(lines[1][1]);
-    y.Q = line_pressure_average(lines[0][1]);
+    // S = sum_c B_c M_L^-1 B_c^T with B_c = D along c and W along the other directions
+    // (2D: B_x = D_x (x) W_y, B_y = W_x (x) D_y), so with L = D M_L^-1 D^T and
+    // N = W M_L^-1 W^T: S = sum_c L_c(u_c) prod_{e != c} N_e(u_c). It is the tensor
+    // product sum_d P_d prod_{e != d} Q_e when every component other than e has
+    // the same free nodes along e (2D: one other component; in 3D a slip wall
+    // would break it): P_d = L_d(u_d), Q_e = N_e(u_c), c != e.
+    std::vector<LinePencil> pencil(dim);
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        pencil[d].P        = line_pressure_difference(lines[d][d]);
+        const unsigned int other = (d + 1) % dim;
+        pencil[d].Q        = line_pressure_average(lines[other][d]);
+        for (unsigned int c = 0; c < dim; ++c)
+          if (c != d && lines[c][d].free_index != lines[other][d].free_index)
+            return nullptr;
+      }
     std::unique_ptr<GridSolver> solver(new GridSolver());
     solver->blocks.push_back(std::make_unique<FastDiagonalisation>());
-    solver->blocks.back()->initialize(x, y, 1., mesh.communicator());
+    solver->blocks.back()->initialize(pencil, 1., mesh.communicator());
 
     const IndexSet                      &owned = dof_p.locally_owned_dofs();
     std::vector<types::global_dof_index> dof(1);
@@ -291,11 +349,17 @@ namespace dlmfd
       if (cell->is_locally_owned())
         {
           cell->get_dof_indices(dof);
-          unsigned int ij[dim];
+          std::array<unsigned int, dim> ij;
           if (!builder.grid_index(cell->center(), 0.5, ij))
             placed = false;
           else
-            solver->owned_free.push_back({unsigned(owned.index_within_set(dof[0])), 0u, ij[0], ij[1]});
+            {
+              // the cells of a row: the first directions, the first fastest
+              unsigned int in_row = 0;
+              for (unsigned int d = dim - 1; d-- > 0;)
+                in_row = in_row * builder.n_cells[d] + ij[d];
+              solver->owned_free.push_back({unsigned(owned.index_within_set(dof[0])), 0u, in_row, ij[dim - 1]});
+            }
         }
     if (!Utilities::MPI::min(placed ? 1 : 0, mesh.communicator()))
       return nullptr;
@@ -348,10 +412,16 @@ namespace dlmfd
     return s;
   }
 
-  template std::unique_ptr<GridSolver> GridSolver::diffusion(const DoFHandler<2> &, const AffineConstraints<double> &,
-                                                             const FluidMesh<2> &, const TrilinosWrappers::SparseMatrix &,
-                                                             double, double, bool);
-  template std::unique_ptr<GridSolver> GridSolver::pressure(const DoFHandler<2> &, const DoFHandler<2> &,
-                                                            const AffineConstraints<double> &, const FluidMesh<2> &,
+#define DLMFD_INSTANTIATE(dim)                                                                                   \
+  template std::unique_ptr<GridSolver> GridSolver::diffusion(const DoFHandler<dim> &,                               \
+                                                             const AffineConstraints<double> &,                     \
+                                                             const FluidMesh<dim> &,                                \
+                                                             const TrilinosWrappers::SparseMatrix &, double, double, \
+                                                             bool);                                                 \
+  template std::unique_ptr<GridSolver> GridSolver::pressure(const DoFHandler<dim> &, const DoFHandler<dim> &,        \
+                                                            const AffineConstraints<double> &, const FluidMesh<dim> &, \
                                                             const TrilinosWrappers::SparseMatrix &);
+  DLMFD_INSTANTIATE(2)
+  DLMFD_INSTANTIATE(3)
+#undef DLMFD_INSTANTIATE
 } // namespace dlmfd

@@ -62,4 +62,5 @@ namespace dlmfd
   }
 
   template class RandomStress<2>;
+  template class RandomStress<3>;
 } // namespace dlmfd

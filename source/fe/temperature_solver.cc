@@ -383,22 +383,22 @@ namespace dlmfd
   }
 
   template <int dim>
-  std::array<double, n_sides> TemperatureSolver<dim>::wall_nusselt_numbers() const
+  std::array<double, max_sides> TemperatureSolver<dim>::wall_nusselt_numbers() const
   {
     return wall_nusselt_numbers(wall_residual());
   }
 
   template <int dim>
-  std::array<double, n_sides> TemperatureSolver<dim>::wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &residual) const
+  std::array<double, max_sides> TemperatureSolver<dim>::wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &residual) const
   {
-    std::array<double, n_sides> nusselt{};
-    for (unsigned int s = 0; s < n_sides; ++s)
+    std::array<double, max_sides> nusselt{};
+    for (unsigned int s = 0; s < sides_of(dim); ++s)
       {
         double flux = 0;
         for (const auto &[i, weight] : wall_dofs[s])
           flux += weight * residual[i];
         nusselt[s] = Utilities::MPI::sum(flux, mesh.communicator()) * parameters.physics.peclet /
-                     mesh.side_length(s);
+                     mesh.side_measure(s);
       }
     return nusselt;
   }
@@ -412,4 +412,5 @@ namespace dlmfd
   }
 
   template class TemperatureSolver<2>;
+  template class TemperatureSolver<3>;
 } // namespace dlmfd

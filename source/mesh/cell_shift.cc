@@ -63,6 +63,7 @@ namespace dlmfd
   }
 
   template class CellShift<2>;
+  template class CellShift<3>;
 
   template <int dim>
   void shift_levels_up(const CellShift<dim> &shift, const std::vector<TrilinosWrappers::MPI::Vector *> &levels,
@@ -80,6 +81,9 @@ namespace dlmfd
   }
 
   template void shift_levels_up(const CellShift<2> &, const std::vector<TrilinosWrappers::MPI::Vector *> &,
+                                const std::string &, unsigned int, const std::string &,
+                                const AffineConstraints<double> &, TrilinosWrappers::MPI::Vector &);
+  template void shift_levels_up(const CellShift<3> &, const std::vector<TrilinosWrappers::MPI::Vector *> &,
                                 const std::string &, unsigned int, const std::string &,
                                 const AffineConstraints<double> &, TrilinosWrappers::MPI::Vector &);
 } // namespace dlmfd

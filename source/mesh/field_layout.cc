@@ -24,15 +24,13 @@ namespace dlmfd
       DoFTools::extract_locally_relevant_dofs(dofs, relevant);
       constraints.clear();
       constraints.reinit(relevant);
-      // both directions at once: the corners of a fully periodic box are
+      // all directions at once: the corners of a fully periodic box are
       // then copies of one master, not a chain of copies
       std::vector<GridTools::PeriodicFacePair<typename DoFHandler<dim>::cell_iterator>> pairs;
-      if (mesh.periodic_in_x())
-        GridTools::collect_periodic_faces(dofs, static_cast<types::boundary_id>(Side::left),
-                                          static_cast<types::boundary_id>(Side::right), 0, pairs);
-      if (mesh.periodic_in_y())
-        GridTools::collect_periodic_faces(dofs, static_cast<types::boundary_id>(Side::bottom),
-                                          static_cast<types::boundary_id>(Side::top), 1, pairs);
+      for (unsigned int d = 0; d < dim; ++d)
+        if (mesh.periodic(d))
+          GridTools::collect_periodic_faces(dofs, static_cast<types::boundary_id>(2 * d),
+                                            static_cast<types::boundary_id>(2 * d + 1), d, pairs);
       if (!pairs.empty())
         DoFTools::make_periodicity_constraints<dim, dim>(pairs, constraints);
     }
@@ -47,7 +45,7 @@ namespace dlmfd
     // rest and a moving one stays at rest (interpolate_boundary_values does
     // not overwrite an existing constraint).
     for (const bool moving : {false, true})
-      for (unsigned int s = 0; s < n_sides; ++s)
+      for (unsigned int s = 0; s < sides_of(dim); ++s)
         {
           if (mesh.periodic_side(s))
             continue;
@@ -67,7 +65,7 @@ namespace dlmfd
                                     const BoundaryParameters &boundary, AffineConstraints<double> &constraints)
   {
     start_with_periodicity(dofs, mesh, constraints);
-    for (unsigned int s = 0; s < n_sides; ++s)
+    for (unsigned int s = 0; s < sides_of(dim); ++s)
       {
         if (mesh.periodic_side(s))
           continue;
@@ -110,15 +108,15 @@ namespace dlmfd
   WallDofs wall_flux_dofs(const DoFHandler<dim> &dofs, const FluidMesh<dim> &mesh, const BoundaryParameters &boundary)
   {
     const IndexSet        owned = dofs.locally_owned_dofs();
-    std::vector<IndexSet> on_side(n_sides);
-    for (unsigned int s = 0; s < n_sides; ++s)
+    std::vector<IndexSet> on_side(sides_of(dim));
+    for (unsigned int s = 0; s < sides_of(dim); ++s)
       on_side[s] = DoFTools::extract_boundary_dofs(dofs, ComponentMask(), {static_cast<types::boundary_id>(s)});
     auto is_dirichlet = [&](const unsigned int s) {
       return !(mesh.periodic_side(s)) &&
              boundary.sides[s].temperature == SideCondition::Temperature::dirichlet;
     };
     WallDofs walls;
-    for (unsigned int s = 0; s < n_sides; ++s)
+    for (unsigned int s = 0; s < sides_of(dim); ++s)
       {
         if (mesh.periodic_side(s))
           continue;
@@ -127,7 +125,7 @@ namespace dlmfd
             if (!owned.is_element(i))
               continue;
             unsigned int n_dirichlet = 0;
-            for (unsigned int r = 0; r < n_sides; ++r)
+            for (unsigned int r = 0; r < sides_of(dim); ++r)
               if (is_dirichlet(r) && on_side[r].is_element(i))
                 ++n_dirichlet;
             double weight;
@@ -147,6 +145,7 @@ namespace dlmfd
                                                            const WallDofs &walls, const unsigned int side,
                                                            const TrilinosWrappers::MPI::Vector &nodal_flux)
   {
+    AssertThrow(dim == 2, ExcMessage("local_wall_values: the profile along a side of a 2D box"));
     std::map<types::global_dof_index, Point<dim>> points;
     DoFTools::map_dofs_to_support_points(MappingQ1<dim>(), dofs, points);
     const double                           h     = mesh.cell_size();
@@ -213,7 +212,7 @@ namespace dlmfd
     const QGauss<dim>                quadrature(2);
     FEValues<dim>                    u_values(velocity_dofs.get_fe(), quadrature, update_values | update_JxW_values);
     FEValues<dim>                    T_values(temperature_dofs.get_fe(), quadrature, update_values);
-    const FEValuesExtractors::Scalar vertical(dim - 1);
+    const FEValuesExtractors::Scalar vertical(1); // y, in 2D and 3D
     std::vector<double>              v_q(quadrature.size()), T_q(quadrature.size());
     double                           sum = 0.;
     for (const auto &cell : velocity_dofs.active_cell_iterators())
@@ -246,4 +245,20 @@ namespace dlmfd
   template double field_integral(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
   template double vertical_transport(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &,
                                      const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
+  template void make_velocity_constraints(const DoFHandler<3> &, const FluidMesh<3> &, const BoundaryParameters &,
+                                          AffineConstraints<double> &);
+  template void make_temperature_constraints(const DoFHandler<3> &, const FluidMesh<3> &, const BoundaryParameters &,
+                                             AffineConstraints<double> &);
+  template TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<3> &, const AffineConstraints<double> &, double,
+                                                      MPI_Comm);
+  template TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<3> &, const AffineConstraints<double> &,
+                                                             double, MPI_Comm);
+  template WallDofs wall_flux_dofs(const DoFHandler<3> &, const FluidMesh<3> &, const BoundaryParameters &);
+  template std::vector<std::pair<double, double>> local_wall_values(const DoFHandler<3> &, const FluidMesh<3> &,
+                                                                    const WallDofs &, unsigned int,
+                                                                    const TrilinosWrappers::MPI::Vector &);
+  template double kinetic_energy(const DoFHandler<3> &, const TrilinosWrappers::MPI::Vector &);
+  template double field_integral(const DoFHandler<3> &, const TrilinosWrappers::MPI::Vector &);
+  template double vertical_transport(const DoFHandler<3> &, const TrilinosWrappers::MPI::Vector &,
+                                     const DoFHandler<3> &, const TrilinosWrappers::MPI::Vector &);
 } // namespace dlmfd

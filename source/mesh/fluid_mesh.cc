@@ -11,29 +11,45 @@ namespace dlmfd
     : comm(comm)
     , tria(comm)
     , h(geometry.cell_size())
-    , periodic_x(geometry.periodic_in_x)
-    , periodic_y(geometry.periodic_in_y)
   {
-    static_assert(dim == 2, "the geometry parameters describe a 2D box; add a depth for 3D");
-    const std::vector<unsigned int> repetitions = {geometry.n_cells_x(), geometry.n_cells_y()};
-    extent = Point<dim>(geometry.length, geometry.height);
+    std::vector<unsigned int> repetitions(dim);
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        repetitions[d] = geometry.n_cells(d);
+        extent[d]      = geometry.extent(d);
+        is_periodic[d] = geometry.periodic(d);
+      }
     GridGenerator::subdivided_hyper_rectangle(tria, repetitions, Point<dim>(), extent,
                                               /*colorize=*/true);
-    if (periodic_x)
-      GridTools::collect_periodic_faces(tria, static_cast<unsigned int>(Side::left),
-                                        static_cast<unsigned int>(Side::right), 0, face_pairs);
-    if (periodic_y)
-      GridTools::collect_periodic_faces(tria, static_cast<unsigned int>(Side::bottom),
-                                        static_cast<unsigned int>(Side::top), 1, face_pairs);
+    for (unsigned int d = 0; d < dim; ++d)
+      if (is_periodic[d])
+        GridTools::collect_periodic_faces(tria, 2 * d, 2 * d + 1, d, face_pairs);
     if (!face_pairs.empty())
       tria.add_periodicity(face_pairs);
   }
 
   template <int dim>
+  unsigned int FluidMesh<dim>::n_cells(const unsigned int d) const
+  {
+    return static_cast<unsigned int>(std::lround(extent[d] / h));
+  }
+
+  template <int dim>
+  double FluidMesh<dim>::side_measure(const unsigned int side) const
+  {
+    // the product of the extents along the other directions
+    double measure = 1.;
+    for (unsigned int d = 0; d < dim; ++d)
+      if (d != side / 2)
+        measure *= extent[d];
+    return measure;
+  }
+
+  template <int dim>
   double FluidMesh<dim>::side_length(const unsigned int side) const
   {
-    // left/right sides run along y, bottom/top along x
-    return side < 2 ? extent[1] : extent[0];
+    Assert(dim == 2, ExcMessage("side_length: a 2D box; side_measure in any dimension"));
+    return side_measure(side);
   }
 
   template <int dim>
@@ -53,6 +69,9 @@ namespace dlmfd
   }
 
   template class FluidMesh<2>;
+  template class FluidMesh<3>;
   template Quadrature<2> cell_quadrature<2>(FiniteElementParameters::Quadrature);
   template Quadrature<2> mass_quadrature<2>(FiniteElementParameters::MassMatrix);
+  template Quadrature<3> cell_quadrature<3>(FiniteElementParameters::Quadrature);
+  template Quadrature<3> mass_quadrature<3>(FiniteElementParameters::MassMatrix);
 } // namespace dlmfd

@@ -10,7 +10,7 @@ namespace dlmfd
         if (!geometry.periodic_side(s))
           sides.push_back(s);
         if (p.boundary.sides[s].velocity == SideCondition::Velocity::moving_wall)
-          velocity[s] = p.boundary.sides[s].wall_velocity;
+          velocity[s] = to_dim<2>(p.boundary.sides[s].wall_velocity);
       }
   }
 

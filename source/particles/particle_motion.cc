@@ -34,7 +34,7 @@ namespace dlmfd
   {
     const auto  &pp    = parameters.particles;
     const auto  &phys  = parameters.physics;
-    const auto  &g_hat = phys.gravity_direction;
+    const Tensor<1, 2> g_hat = to_dim<2>(phys.gravity_direction);
     const double beta  = (pp.density_ratio * pp.thermal_expansion_ratio - 1.) * phys.buoyancy_coefficient();
     mass_over_dt.reinit(3 * state.size());
     rhs.reinit(3 * state.size());

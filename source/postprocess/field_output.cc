@@ -4,24 +4,38 @@
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <fstream>
+#include <type_traits>
 
 namespace dlmfd
 {
   namespace
   {
-    /// omega = dv/dx - du/dy from the velocity gradient.
+    /// The vorticity curl u from the velocity gradient: in 2D the scalar
+    /// omega = dv/dx - du/dy, in 3D a vector.
     template <int dim>
-    class Vorticity : public DataPostprocessorScalar<dim>
+    class Vorticity
+      : public std::conditional_t<dim == 2, DataPostprocessorScalar<dim>, DataPostprocessorVector<dim>>
     {
     public:
       Vorticity()
-        : DataPostprocessorScalar<dim>("vorticity", update_gradients)
+        : std::conditional_t<dim == 2, DataPostprocessorScalar<dim>, DataPostprocessorVector<dim>>("vorticity",
+                                                                                                    update_gradients)
       {}
       void evaluate_vector_field(const DataPostprocessorInputs::Vector<dim> &inputs,
                                  std::vector<Vector<double>> &computed) const override
       {
         for (unsigned int q = 0; q < inputs.solution_gradients.size(); ++q)
-          computed[q](0) = inputs.solution_gradients[q][1][0] - inputs.solution_gradients[q][0][1];
+          {
+            const auto &g = inputs.solution_gradients[q]; // g[i][j] = d u_i / d x_j
+            if constexpr (dim == 2)
+              computed[q](0) = g[1][0] - g[0][1];
+            else
+              for (unsigned int i = 0; i < 3; ++i)
+                {
+                  const unsigned int j = (i + 1) % 3, k = (i + 2) % 3;
+                  computed[q](i) = g[k][j] - g[j][k];
+                }
+          }
       }
     };
   } // namespace
@@ -72,4 +86,5 @@ namespace dlmfd
   }
 
   template class FieldOutput<2>;
+  template class FieldOutput<3>;
 } // namespace dlmfd

@@ -400,4 +400,5 @@ namespace dlmfd
   }
 
   template class Checkpoint<2>;
+  template class Checkpoint<3>;
 } // namespace dlmfd

@@ -37,4 +37,22 @@ namespace dlmfd
       return std::make_unique<fd::FiniteDifferenceTemperature>(mesh, parameters);
     return std::make_unique<TemperatureSolver<2>>(mesh, parameters);
   }
+
+  // 3D: the finite element path (Parameters::check stops a finite-difference case)
+  template <>
+  std::unique_ptr<FlowDiscretisation<3>> make_flow_discretisation(const FluidMesh<3> &mesh, const Parameters &parameters)
+  {
+    AssertThrow(parameters.discretisation == Parameters::Discretisation::finite_element,
+                ExcMessage("the finite-difference path is 2D"));
+    return std::make_unique<FlowSolver<3>>(mesh, parameters);
+  }
+
+  template <>
+  std::unique_ptr<TemperatureDiscretisation<3>> make_temperature_discretisation(const FluidMesh<3> &mesh,
+                                                                                const Parameters   &parameters)
+  {
+    AssertThrow(parameters.discretisation == Parameters::Discretisation::finite_element,
+                ExcMessage("the finite-difference path is 2D"));
+    return std::make_unique<TemperatureSolver<3>>(mesh, parameters);
+  }
 } // namespace dlmfd

@@ -86,11 +86,16 @@ namespace dlmfd
     temperature_solver->set_initial_conditions(*T0);
     if (!parameters.particles.particles.empty())
       {
-        static_assert(dim == 2, "particles are 2D");
-        TimerOutput::Scope t(timers, "setup: Lagrangian meshes, point location, coupling");
-        coupling = std::make_unique<ParticleCoupling>(parameters, fluid_mesh, *flow_solver, *temperature_solver);
-        force_u  = flow_solver->make_force_vector();
-        force_T  = temperature_solver->make_force_vector();
+        // the particles are 2D so far (Parameters::check stops a 3D case with particles)
+        if constexpr (dim == 2)
+          {
+            TimerOutput::Scope t(timers, "setup: Lagrangian meshes, point location, coupling");
+            coupling = std::make_unique<ParticleCoupling>(parameters, fluid_mesh, *flow_solver, *temperature_solver);
+            force_u  = flow_solver->make_force_vector();
+            force_T  = temperature_solver->make_force_vector();
+          }
+        else
+          AssertThrow(false, ExcMessage("particles are 2D"));
       }
     is_set_up = true;
   }
@@ -111,7 +116,11 @@ namespace dlmfd
                                         "max_div_u",      "it_velocity",    "it_pressure",
                                         "it_temperature", "uzawa_it_velocity", "uzawa_residual_velocity",
                                         "uzawa_it_temperature", "uzawa_residual_temperature", "Nu_left", "Nu_right",
-                                        "Nu_bottom",      "Nu_top",         "steady_residual"};
+                                        "Nu_bottom",      "Nu_top"};
+    if (dim == 3)
+      for (const char *c : {"Nu_front", "Nu_back"})
+        columns.push_back(c);
+    columns.push_back("steady_residual");
     if (parameters.exact.enabled)
       {
         columns.push_back("L2_error_velocity");
@@ -153,6 +162,11 @@ namespace dlmfd
                   {"Nu_top", nusselt[3]},
                   {"steady_residual", steady_residual},
                   {"wall_time", wall_time()}};
+    if (dim == 3)
+      {
+        row["Nu_front"] = nusselt[4];
+        row["Nu_back"]  = nusselt[5];
+      }
     if (parameters.exact.enabled)
       {
         const auto &ex = parameters.exact.fields;
@@ -433,11 +447,12 @@ namespace dlmfd
         }
       flow_solver->solve_step(temperature_solver->levels(), time, coupling ? &force_u : nullptr);
     }
-    if (coupling)
-      {
-        TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
-        coupling->enforce_rigidity(step, parameters.time.time_step, time, temperature_solver->levels());
-      }
+    if constexpr (dim == 2) // the particles are 2D so far
+      if (coupling)
+        {
+          TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
+          coupling->enforce_rigidity(step, parameters.time.time_step, time, temperature_solver->levels());
+        }
   }
 
   template <int dim>
@@ -721,7 +736,10 @@ namespace dlmfd
   template <int dim>
   void Simulation<dim>::write_wall_nusselt() const
   {
-    // local Nusselt numbers along the left and right walls (same nodes in y)
+    // local Nusselt numbers along the left and right walls (same nodes in y);
+    // in 3D the side means of statistics.csv only
+    if (dim != 2)
+      return;
     const auto left  = temperature_solver->local_wall_nusselt(static_cast<unsigned int>(Side::left));
     const auto right = temperature_solver->local_wall_nusselt(static_cast<unsigned int>(Side::right));
     if (Utilities::MPI::this_mpi_process(comm) != 0 || left.empty() || left.size() != right.size())
@@ -732,4 +750,5 @@ namespace dlmfd
   }
 
   template class Simulation<2>;
+  template class Simulation<3>;
 } // namespace dlmfd

@@ -25,6 +25,13 @@ dlmfd_cli_error_test(missing_file "no_such_file.prm|cannot open" ${_dir}/no_such
 dlmfd_cli_error_test(set_unknown_entry "--set|physics/Reynold number" --set "physics/Reynold number=3" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(set_out_of_range "--set|time/time step|-1" --set "time/time step=-1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(unknown_option "--frobnicate" --frobnicate)
+# 3D: the finite-difference path and the particles are 2D so far; a third vector component belongs to 3D
+dlmfd_cli_error_test(fd_in_3d "heated_cube_ra1e4.prm|discretisation|finite-difference path is 2D"
+  --set "discretisation=finite difference" ${_dir}/../../prm/heated_cube_ra1e4.prm)
+dlmfd_cli_error_test(particles_in_3d "particles/particles|particles are 2D so far"
+  --set "particles/particles=0.5, 0.5, 0.1" ${_dir}/../../prm/heated_cube_ra1e4.prm)
+dlmfd_cli_error_test(third_component_in_2d "physics/gravity direction|a third component needs dimension = 3"
+  --set "physics/gravity direction=0, -1, 1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 # soft contact with a particle of 1.5 cells in radius (the lubrication correction is calibrated for 4 to 16 and
 # carried to 3 to 32): the run stops at the start, before any pair comes near, naming the bench that calibrates it
 dlmfd_cli_error_test(soft_contact_radius_outside_calibration "soft contact|radii of 3 to 32 cells|has 1.5|bench/lubrication_calibration"

@@ -12,6 +12,7 @@
 // and M_L^-1 C lambda its spreading with the 1/h^2 of (58).
 #pragma once
 
+#include <dlmfd/core/parameters.h>
 #include <dlmfd/mesh/field_levels.h>
 #include <dlmfd/mesh/fluid_field.h>
 
@@ -132,10 +133,10 @@ namespace dlmfd
     /// Mean heat flux into the fluid through each side over the last step
     /// (the wall Nusselt number, positive on a heating wall), from the
     /// residual of the discrete (60) at the wall nodes.
-    virtual std::array<double, 4> wall_nusselt_numbers() const = 0;
+    virtual std::array<double, max_sides> wall_nusselt_numbers() const = 0;
     /// The same sum over the wall nodes for a nodal heat @p heat (condensed
     /// layout, owned): its part of each wall's Nusselt number.
-    virtual std::array<double, 4> wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &heat) const = 0;
+    virtual std::array<double, max_sides> wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &heat) const = 0;
     /// The local Nusselt number along @p side, (coordinate, Nu), on rank 0.
     virtual std::vector<std::pair<double, double>> local_wall_nusselt(unsigned int side) const = 0;
 

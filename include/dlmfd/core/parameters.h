@@ -17,30 +17,63 @@ namespace dlmfd
 {
   using namespace dealii;
 
-  /// The sides of the rectangular box, in deal.II's colorize order (the
-  /// boundary id of a side equals its index here).
+  /// The sides of the box, in deal.II's colorize order (the boundary id of
+  /// a side equals its index here): x = 0, x = length, y = 0, y = height,
+  /// and in 3D z = 0, z = depth.
   enum class Side : unsigned int
   {
     left   = 0,
     right  = 1,
     bottom = 2,
-    top    = 3
+    top    = 3,
+    front  = 4,
+    back   = 5
   };
+  /// The sides of a 2D box (the code that is 2D only: particles, the
+  /// finite-difference path).
   constexpr unsigned int n_sides = 4;
+  /// The sides of a box in @p dim dimensions.
+  constexpr unsigned int sides_of(const int dim) { return 2 * dim; }
+  /// The boundary conditions of both dimensions.
+  constexpr unsigned int max_sides = 6;
   const char *side_name(unsigned int side);
+
+  /// The first dim components of a vector entry (entries hold three: a
+  /// 2D case gives two, the third is 0).
+  template <int dim, int spacedim>
+  Tensor<1, dim> to_dim(const Tensor<1, spacedim> &v)
+  {
+    static_assert(dim <= spacedim, "to_dim: fewer components than asked for");
+    Tensor<1, dim> w;
+    for (unsigned int d = 0; d < dim; ++d)
+      w[d] = v[d];
+    return w;
+  }
 
   struct GeometryParameters
   {
     double       length                 = 1.;
     double       height                 = 1.;
+    double       depth                  = 1.; // 3D only
     unsigned int cells_per_unit_length  = 32;
     bool         periodic_in_x          = false;
     bool         periodic_in_y          = false;
+    bool         periodic_in_z          = false; // 3D only
 
-    /// Whether side s (dlmfd::Side: left, right, bottom, top) is periodic.
-    bool periodic_side(const unsigned int side) const { return side < 2 ? periodic_in_x : periodic_in_y; }
+    /// Whether side s (dlmfd::Side) is periodic.
+    bool periodic_side(const unsigned int side) const
+    {
+      return side < 2 ? periodic_in_x : side < 4 ? periodic_in_y : periodic_in_z;
+    }
+    /// Whether direction d is periodic.
+    bool periodic(const unsigned int d) const { return periodic_side(2 * d); }
+    /// The extent of the box in direction d (length, height, depth).
+    double extent(const unsigned int d) const { return d == 0 ? length : d == 1 ? height : depth; }
     unsigned int n_cells_x() const;
     unsigned int n_cells_y() const;
+    unsigned int n_cells_z() const;
+    /// The cells along direction d.
+    unsigned int n_cells(const unsigned int d) const;
     double       cell_size() const { return 1. / cells_per_unit_length; }
     /// Whether the disk (c, r) lies strictly inside the box (only in the
     /// directions that are not periodic).
@@ -59,7 +92,7 @@ namespace dlmfd
     double         peclet   = 1.;
     double         grashof  = 0.;
     double         froude   = 0.;
-    Tensor<1, 2>   gravity_direction; // unit vector g/|g|
+    Tensor<1, 3>   gravity_direction; // unit vector g/|g| (2D: the third component is 0)
 
     /// Coefficient of the buoyancy term -(Gr/Re^2) T g/|g| in G of (49).
     double buoyancy_coefficient() const { return grashof / (reynolds * reynolds); }
@@ -81,14 +114,14 @@ namespace dlmfd
       adiabatic
     };
     Velocity     velocity    = Velocity::no_slip;
-    Tensor<1, 2> wall_velocity;
+    Tensor<1, 3> wall_velocity; // 2D: the third component is 0
     Temperature  temperature = Temperature::adiabatic;
     double       wall_temperature = 0.;
   };
 
   struct BoundaryParameters
   {
-    std::array<SideCondition, n_sides> sides;
+    std::array<SideCondition, max_sides> sides; // front and back: 3D only
 
     static void declare_parameters(ParameterHandler &prm);
     void        parse_parameters(ParameterHandler &prm);
@@ -385,6 +418,8 @@ namespace dlmfd
       finite_difference
     };
     Discretisation discretisation = Discretisation::finite_element;
+    /// 2 (the paper's) or 3.
+    unsigned int dimension = 2;
 
     GeometryParameters         geometry;
     PhysicsParameters          physics;

@@ -133,7 +133,7 @@ namespace dlmfd
     /// its part of the wall. The flux with it: wall_nusselt_numbers() minus
     /// this. (For the simple scheme with a consistent mass, the M M_L^-1 of
     /// its force is left out: the lumped form.)
-    std::array<double, 4> multiplier_wall_nusselt_numbers() const;
+    std::array<double, max_sides> multiplier_wall_nusselt_numbers() const;
     /// The disk mesh's area per particle.
     const std::vector<double> &areas() const { return area; }
     /// The area the solid's conduction is integrated over, per particle: the

@@ -63,8 +63,8 @@ namespace dlmfd::fd
     const TrilinosWrappers::MPI::Vector &new_temperature() const override { return T_new; }
     unsigned int                         last_iterations() const override { return 0; } // tridiagonal solves
     double                               integral() const override;
-    std::array<double, 4>                wall_nusselt_numbers() const override;
-    std::array<double, 4>                wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &heat) const override;
+    std::array<double, max_sides>        wall_nusselt_numbers() const override;
+    std::array<double, max_sides>        wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &heat) const override;
     std::vector<std::pair<double, double>> local_wall_nusselt(unsigned int side) const override;
 
     /// T^n and T^{n-1}: the arrays of a step are gathered from them.

@@ -20,6 +20,7 @@
 #include <dlmfd/mesh/fluid_mesh.h>
 #include <dlmfd/fe/cell_dof_table.h>
 #include <dlmfd/fe/linear_solve.h>
+#include <dlmfd/fe/pressure_kernel.h>
 #include <dlmfd/fe/random_stress.h>
 #include <dlmfd/mesh/cell_shift.h>
 #include <dlmfd/mesh/field_exchange.h>
@@ -97,7 +98,10 @@ namespace dlmfd
     const AffineConstraints<double>      &velocity_constraints() const { return constraints_u; }
     /// Orthonormal pressure null vectors that are filtered (constant, checkerboard).
     const std::vector<TrilinosWrappers::MPI::Vector> &pressure_null_space() const { return null_space; }
-    unsigned int n_pressure_null_vectors() const override { return null_space.size(); }
+    unsigned int n_pressure_null_vectors() const override
+    {
+      return kernel ? kernel->dimension() : null_space.size();
+    }
 
     /// u^n, u^{n-1}, p^n and the last pressure increment (the warm start of (55)).
     std::vector<StateVector<dim>> state() override
@@ -146,7 +150,8 @@ namespace dlmfd
     TrilinosWrappers::PreconditionAMG pressure_preconditioner;
     TrilinosWrappers::SparseMatrix    pressure_preconditioner_matrix; // S + eps I, kept for ML
 
-    std::vector<TrilinosWrappers::MPI::Vector> null_space;
+    std::vector<TrilinosWrappers::MPI::Vector> null_space; // 2D: the constant and the checkerboard, stored
+    std::unique_ptr<PressureKernel<dim>>       kernel;     // 3D: the O(n) kernel in its structured form
 
     TrilinosWrappers::MPI::Vector u_current, u_previous; // ghosted
     TrilinosWrappers::MPI::Vector u_new;                 // ghosted

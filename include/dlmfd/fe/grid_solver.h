@@ -10,7 +10,7 @@
 //
 // The factories return null where the operator is not a tensor product on
 // the free nodes (a mesh that is not a uniform box, or constraints that do
-// not make the free nodes of a field a tensor product of two ranges). They
+// not make the free nodes of a field a tensor product of ranges). They
 // compare the solve with the assembled matrix once, on a random vector:
 // exact() says whether it is the matrix's inverse to round-off (then CG
 // converges in one iteration) or, as with a consistent stiffness and a
@@ -70,10 +70,12 @@ namespace dlmfd
     /// One solve per block (velocity component, or the one scalar field).
     std::vector<std::unique_ptr<FastDiagonalisation>> blocks;
     /// This rank's owned free DoFs: position in the local array, block, and
-    /// grid point (i, j) among the block's free points.
+    /// grid point among the block's free points: its index within its row
+    /// (the directions but the last, the first fastest) and its row (the
+    /// index along the last direction).
     struct FreeDof
     {
-      unsigned int local, block, i, j;
+      unsigned int local, block, in_row, row;
     };
     std::vector<FreeDof> owned_free;
     /// Owned constrained DoFs: position in the local array and 1/A_ii.

@@ -99,8 +99,8 @@ namespace dlmfd
     /// wall) over the last step, from the residual of (60) at the wall nodes.
     /// A node on two Dirichlet walls counts half to each; adiabatic walls and
     /// periodic sides give zero up to round-off.
-    std::array<double, n_sides> wall_nusselt_numbers() const override;
-    std::array<double, n_sides> wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &heat) const override;
+    std::array<double, max_sides> wall_nusselt_numbers() const override;
+    std::array<double, max_sides> wall_nusselt_numbers(const TrilinosWrappers::MPI::Vector &heat) const override;
 
     /// The local Nusselt number at the nodes of side @p side, (coordinate
     /// along the side, Nu), sorted, gathered on rank 0 (empty elsewhere):

@@ -48,7 +48,7 @@ namespace dlmfd
   /// weight they count with in that side's heat flux: 1 on a Dirichlet side
   /// (1/2 at a node on two Dirichlet sides), 1 on an adiabatic side except
   /// where a Dirichlet neighbour owns the corner; periodic sides are empty.
-  using WallDofs = std::array<std::vector<std::pair<types::global_dof_index, double>>, n_sides>;
+  using WallDofs = std::array<std::vector<std::pair<types::global_dof_index, double>>, max_sides>;
   template <int dim>
   WallDofs wall_flux_dofs(const DoFHandler<dim> &dofs, const FluidMesh<dim> &mesh, const BoundaryParameters &boundary);
 
@@ -67,8 +67,8 @@ namespace dlmfd
   template <int dim>
   double field_integral(const DoFHandler<dim> &dofs, const TrilinosWrappers::MPI::Vector &T);
 
-  /// int u_y T over the domain (the last velocity component, the direction
-  /// across the plates; the particles' interiors included): the convected
+  /// int u_y T over the domain (the y component, the direction across the
+  /// plates, in 2D and 3D; the particles' interiors included): the convected
   /// heat of a plate system, times the height. @p u and @p T are ghosted
   /// fields of two DoF handlers on one triangulation.
   template <int dim>

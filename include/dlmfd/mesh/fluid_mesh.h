@@ -1,6 +1,7 @@
-// The uniform fluid mesh: a p4est-distributed rectangle [0, L] x [0, H] of
-// square cells of size h, with boundary ids 0..3 = left, right, bottom, top
-// (dlmfd::Side) and, optionally, periodic left/right and bottom/top sides.
+// The uniform fluid mesh: a p4est-distributed box [0, L] x [0, H] (x [0, D]
+// in 3D) of square (cubic) cells of size h, with boundary ids 0..2 dim - 1 =
+// left, right, bottom, top (, front, back) (dlmfd::Side) and, optionally,
+// periodic pairs of sides.
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -9,6 +10,7 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <array>
 #include <memory>
 
 namespace dlmfd
@@ -26,13 +28,20 @@ namespace dlmfd
     void load(const std::string &file) { tria.load(file); }
     MPI_Comm                                         communicator() const { return comm; }
 
-    /// Cell size h (cells are squares).
+    /// Cell size h (cells are squares, or cubes).
     double cell_size() const { return h; }
-    bool   periodic_in_x() const { return periodic_x; }
-    bool   periodic_in_y() const { return periodic_y; }
+    bool   periodic_in_x() const { return is_periodic[0]; }
+    bool   periodic_in_y() const { return is_periodic[1]; }
+    /// Whether direction d is periodic.
+    bool periodic(const unsigned int d) const { return is_periodic[d]; }
     /// Whether side s (dlmfd::Side) is periodic (then it has no boundary condition).
-    bool periodic_side(const unsigned int side) const { return side < 2 ? periodic_x : periodic_y; }
-    /// Length of side s of the box.
+    bool periodic_side(const unsigned int side) const { return is_periodic[side / 2]; }
+    /// The extent of the box along direction d, and its cells.
+    double       extent_along(const unsigned int d) const { return extent[d]; }
+    unsigned int n_cells(const unsigned int d) const;
+    /// The measure of side s of the box: its length in 2D, its area in 3D.
+    double side_measure(unsigned int side) const;
+    /// 2D: the length of side s of the box.
     double side_length(unsigned int side) const;
 
     /// The periodic face pairs, for DoFTools::make_periodicity_constraints.
@@ -46,7 +55,7 @@ namespace dlmfd
     MPI_Comm                                                                          comm;
     parallel::distributed::Triangulation<dim>                                         tria;
     double                                                                            h;
-    bool                                                                              periodic_x, periodic_y;
+    std::array<bool, dim>                                                             is_periodic;
     Point<dim>                                                                        extent;
     std::vector<GridTools::PeriodicFacePair<typename Triangulation<dim>::cell_iterator>> face_pairs;
   };
@@ -62,13 +71,4 @@ namespace dlmfd
   template <int dim>
   Quadrature<dim> mass_quadrature(FiniteElementParameters::MassMatrix choice);
 
-  /// Copies a 2-vector of the parameter file into a Tensor<1, dim>.
-  template <int dim>
-  Tensor<1, dim> to_dim(const Tensor<1, 2> &v)
-  {
-    Tensor<1, dim> r;
-    for (int d = 0; d < std::min(dim, 2); ++d)
-      r[d] = v[d];
-    return r;
-  }
 } // namespace dlmfd
