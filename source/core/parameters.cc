@@ -875,7 +875,9 @@ namespace dlmfd
       }
     else
       {
-        // a third component of a vector entry belongs to a 3D case
+        // a third component of a vector entry, or periodicity in z, belongs to a 3D case
+        if (geometry.periodic_in_z)
+          fail({"geometry"}, "periodic in z", "needs dimension = 3 (a 2D box has no z direction)");
         if (physics.gravity_direction[2] != 0.)
           fail({"physics"}, "gravity direction", "a third component needs dimension = 3");
         for (unsigned int side = 0; side < max_sides; ++side)

@@ -32,6 +32,8 @@ dlmfd_cli_error_test(particles_in_3d "particles/particles|particles are 2D so fa
   --set "particles/particles=0.5, 0.5, 0.1" ${_dir}/../../prm/heated_cube_ra1e4.prm)
 dlmfd_cli_error_test(third_component_in_2d "physics/gravity direction|a third component needs dimension = 3"
   --set "physics/gravity direction=0, -1, 1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
+dlmfd_cli_error_test(periodic_in_z_in_2d "geometry/periodic in z|needs dimension = 3"
+  --set "geometry/periodic in z=true" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 # soft contact with a particle of 1.5 cells in radius (the lubrication correction is calibrated for 4 to 16 and
 # carried to 3 to 32): the run stops at the start, before any pair comes near, naming the bench that calibrates it
 dlmfd_cli_error_test(soft_contact_radius_outside_calibration "soft contact|radii of 3 to 32 cells|has 1.5|bench/lubrication_calibration"
