@@ -229,36 +229,24 @@ namespace dlmfd
     return Utilities::MPI::sum(sum, u.get_mpi_communicator());
   }
 
-  template void make_velocity_constraints(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &,
-                                          AffineConstraints<double> &);
-  template void make_temperature_constraints(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &,
-                                             AffineConstraints<double> &);
-  template TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &, double,
-                                                      MPI_Comm);
-  template TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<2> &, const AffineConstraints<double> &,
-                                                             double, MPI_Comm);
-  template WallDofs wall_flux_dofs(const DoFHandler<2> &, const FluidMesh<2> &, const BoundaryParameters &);
-  template std::vector<std::pair<double, double>> local_wall_values(const DoFHandler<2> &, const FluidMesh<2> &,
-                                                                    const WallDofs &, unsigned int,
-                                                                    const TrilinosWrappers::MPI::Vector &);
-  template double kinetic_energy(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
-  template double field_integral(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
-  template double vertical_transport(const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &,
-                                     const DoFHandler<2> &, const TrilinosWrappers::MPI::Vector &);
-  template void make_velocity_constraints(const DoFHandler<3> &, const FluidMesh<3> &, const BoundaryParameters &,
-                                          AffineConstraints<double> &);
-  template void make_temperature_constraints(const DoFHandler<3> &, const FluidMesh<3> &, const BoundaryParameters &,
-                                             AffineConstraints<double> &);
-  template TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<3> &, const AffineConstraints<double> &, double,
-                                                      MPI_Comm);
-  template TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<3> &, const AffineConstraints<double> &,
-                                                             double, MPI_Comm);
-  template WallDofs wall_flux_dofs(const DoFHandler<3> &, const FluidMesh<3> &, const BoundaryParameters &);
-  template std::vector<std::pair<double, double>> local_wall_values(const DoFHandler<3> &, const FluidMesh<3> &,
-                                                                    const WallDofs &, unsigned int,
-                                                                    const TrilinosWrappers::MPI::Vector &);
-  template double kinetic_energy(const DoFHandler<3> &, const TrilinosWrappers::MPI::Vector &);
-  template double field_integral(const DoFHandler<3> &, const TrilinosWrappers::MPI::Vector &);
-  template double vertical_transport(const DoFHandler<3> &, const TrilinosWrappers::MPI::Vector &,
-                                     const DoFHandler<3> &, const TrilinosWrappers::MPI::Vector &);
+#define DLMFD_INSTANTIATE(dim)                                                                                             \
+  template void make_velocity_constraints(const DoFHandler<dim> &, const FluidMesh<dim> &, const BoundaryParameters &,     \
+                                          AffineConstraints<double> &);                                                    \
+  template void make_temperature_constraints(const DoFHandler<dim> &, const FluidMesh<dim> &, const BoundaryParameters &,  \
+                                             AffineConstraints<double> &);                                                 \
+  template TrilinosWrappers::MPI::Vector lumped_mass(const DoFHandler<dim> &, const AffineConstraints<double> &, double,   \
+                                                      MPI_Comm);                                                           \
+  template TrilinosWrappers::MPI::Vector inverse_lumped_mass(const DoFHandler<dim> &, const AffineConstraints<double> &,   \
+                                                             double, MPI_Comm);                                            \
+  template WallDofs wall_flux_dofs(const DoFHandler<dim> &, const FluidMesh<dim> &, const BoundaryParameters &);           \
+  template std::vector<std::pair<double, double>> local_wall_values(const DoFHandler<dim> &, const FluidMesh<dim> &,       \
+                                                                    const WallDofs &, unsigned int,                        \
+                                                                    const TrilinosWrappers::MPI::Vector &);                \
+  template double kinetic_energy(const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &);                          \
+  template double field_integral(const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &);                          \
+  template double vertical_transport(const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &,                       \
+                                     const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &);
+  DLMFD_INSTANTIATE(2)
+  DLMFD_INSTANTIATE(3)
+#undef DLMFD_INSTANTIATE
 } // namespace dlmfd
