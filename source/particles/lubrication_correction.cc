@@ -241,11 +241,9 @@ namespace dlmfd
   {
     Coefficients c;
     // in contact (overlap) the surfaces touch at their asperities and the film has no
-    // thickness left to drain: the contact law alone acts there, as in Kempe & Froehlich
-    // (2012) and Costa et al. (2015). Frozen through the overlap instead, the resistance
-    // at epsilon_r damps every loaded contact some fifty times above critical, and a bed
-    // creeps at the rate that damping lets its springs take the load (doc/verification.md
-    // section 11, the sedimentation)
+    // thickness left to drain: the contact law alone acts there (Kempe & Froehlich 2012,
+    // Costa et al. 2015); a film resistance kept through the overlap would overdamp the
+    // contact spring (doc/method.md, "Collisions")
     if (!(gap > 0.))
       return c;
     const double g_a = activation * a_small, g_s = shear_activation * a_small;
