@@ -62,22 +62,6 @@ namespace dlmfd
     return d == 0 ? n_cells_x() : d == 1 ? n_cells_y() : n_cells_z();
   }
 
-  bool GeometryParameters::contains_disk(const Point<2> &c, const double r) const
-  {
-    return (periodic_in_y || (c[1] - r > 0 && c[1] + r < height)) &&
-           (periodic_in_x || (c[0] - r > 0 && c[0] + r < length));
-  }
-
-  Tensor<1, 2> GeometryParameters::separation(const Point<2> &a, const Point<2> &b) const
-  {
-    Tensor<1, 2> d = b - a;
-    if (periodic_in_x)
-      d[0] -= length * std::round(d[0] / length);
-    if (periodic_in_y)
-      d[1] -= height * std::round(d[1] / height);
-    return d;
-  }
-
   void GeometryParameters::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("geometry");
@@ -376,8 +360,9 @@ namespace dlmfd
   // --------------------------------------------------------------- particles
   namespace
   {
-    /// "x, y, radius, ux, uy, omega, T" (the last four optional, default 0).
-    ParticleDescription parse_particle(const std::string &text, const std::string &where)
+    /// 2D: "x, y, radius, ux, uy, omega, T" (the last four optional, default 0);
+    /// 3D: "x, y, z, radius, ux, uy, uz, omega_x, omega_y, omega_z, T" (the last seven optional).
+    ParticleDescription parse_particle(const std::string &text, const std::string &where, const unsigned int dim)
     {
       std::vector<double> v;
       try
@@ -389,17 +374,24 @@ namespace dlmfd
         {
           throw InputError(where + ": particle <" + text + ">: fields must be numbers");
         }
-      if (v.size() < 3 || v.size() > 7)
-        throw InputError(where + ": particle <" + text +
-                         ">: expected x, y, radius[, ux, uy, omega, T] (3 to 7 numbers), got " +
-                         std::to_string(v.size()));
-      v.resize(7, 0.);
+      const unsigned int n_rotations = dim == 2 ? 1 : 3, n_fields = 2 * dim + n_rotations + 2;
+      if (v.size() < dim + 1 || v.size() > n_fields)
+        throw InputError(where + ": particle <" + text + ">: expected " +
+                         (dim == 2 ? std::string("x, y, radius[, ux, uy, omega, T] (3 to 7 numbers)") :
+                                     std::string("x, y, z, radius[, ux, uy, uz, omega_x, omega_y, omega_z, T] "
+                                                 "(4 to 11 numbers)")) +
+                         ", got " + std::to_string(v.size()));
+      v.resize(n_fields, 0.);
       ParticleDescription d;
-      d.center              = Point<2>(v[0], v[1]);
-      d.radius              = v[2];
-      d.velocity            = Tensor<1, 2>({v[3], v[4]});
-      d.angular_velocity    = v[5];
-      d.surface_temperature = v[6];
+      for (unsigned int k = 0; k < dim; ++k)
+        {
+          d.center[k]   = v[k];
+          d.velocity[k] = v[dim + 1 + k];
+        }
+      d.radius = v[dim];
+      for (unsigned int k = 0; k < n_rotations; ++k)
+        d.angular_velocity[3 - n_rotations + k] = v[2 * dim + 1 + k];
+      d.surface_temperature = v[n_fields - 1];
       return d;
     }
   } // namespace
@@ -614,14 +606,14 @@ namespace dlmfd
     prm.leave_subsection();
   }
 
-  void ParticleParameters::parse_parameters(ParameterHandler &prm, const std::string &prm_file)
+  void ParticleParameters::parse_parameters(ParameterHandler &prm, const std::string &prm_file, const unsigned int dim)
   {
     prm.enter_subsection("particles");
     particles.clear();
     const std::string where_inline = "entry <particles/particles>";
     for (const auto &item : Utilities::split_string_list(prm.get("particles"), ';'))
       if (!Utilities::trim(item).empty())
-        particles.push_back(parse_particle(item, where_inline));
+        particles.push_back(parse_particle(item, where_inline, dim));
     const std::string file = Utilities::trim(prm.get("particle file"));
     if (!file.empty())
       {
@@ -643,7 +635,7 @@ namespace dlmfd
             std::string        w, joined;
             while (words >> w)
               joined += (joined.empty() ? "" : ",") + w;
-            particles.push_back(parse_particle(joined, path + ":" + std::to_string(number)));
+            particles.push_back(parse_particle(joined, path + ":" + std::to_string(number), dim));
           }
       }
     motion = prm.get("motion") == "fixed" ? Motion::fixed :
@@ -658,7 +650,7 @@ namespace dlmfd
     collocation_outer_ring      = prm.get("collocation outer ring") == "inside" ? CollocationOuterRing::inside :
                                                                                  CollocationOuterRing::on_surface;
     channel_shift_height        = prm.get_double("channel shift height");
-    impulse                     = to_dim<2>(parse_vector(prm.get("impulse"), "particles/impulse")); // particles are 2D
+    impulse                     = parse_vector(prm.get("impulse"), "particles/impulse");
     thermal = prm.get("temperature condition") == "none"                      ? ThermalCondition::none :
               prm.get("temperature condition") == "fixed surface temperature" ?
                                                                                 ThermalCondition::fixed_surface_temperature :
@@ -746,28 +738,40 @@ namespace dlmfd
     return density_ratio * M_PI * particles[0].radius * particles[0].radius; // M U_c^2 = k_B T (87)
   }
 
-  void ParticleParameters::check(const GeometryParameters &geometry, const std::string &prm_file) const
+  void ParticleParameters::check(const GeometryParameters &geometry, const std::string &prm_file,
+                                 const unsigned int dim) const
   {
     const std::string where = prm_file + ": particles: ";
+    auto point = [dim](const Point<3> &x) {
+      std::string s = "(";
+      for (unsigned int d = 0; d < dim; ++d)
+        s += (d > 0 ? ", " : "") + std::to_string(x[d]);
+      return s + ")";
+    };
+    std::string box;
+    for (unsigned int d = 0; d < dim; ++d)
+      box += (d > 0 ? " x [0, " : "[0, ") + std::to_string(geometry.extent(d)) + "]";
     for (unsigned int i = 0; i < particles.size(); ++i)
       {
         const auto &p    = particles[i];
-        const auto  name = "particle " + std::to_string(i) + " at (" + std::to_string(p.center[0]) + ", " +
-                          std::to_string(p.center[1]) + ")";
+        const auto  name = "particle " + std::to_string(i) + " at " + point(p.center);
         if (p.radius <= 0)
           throw InputError(where + name + " has radius " + std::to_string(p.radius) + " (must be positive)");
-        if (!geometry.contains_disk(p.center, p.radius) ||
-            (geometry.periodic_in_x && (p.center[0] < 0 || p.center[0] >= geometry.length)) ||
-            (geometry.periodic_in_y && (p.center[1] < 0 || p.center[1] >= geometry.height)))
-          throw InputError(where + name + " with radius " + std::to_string(p.radius) +
-                           " is not inside the box [0, " + std::to_string(geometry.length) + "] x [0, " +
-                           std::to_string(geometry.height) + "]");
+        bool inside = dim == 2 ? geometry.contains_ball(Point<2>(p.center[0], p.center[1]), p.radius) :
+                                 geometry.contains_ball(p.center, p.radius);
+        for (unsigned int d = 0; d < dim; ++d)
+          if (geometry.periodic(d) && (p.center[d] < 0 || p.center[d] >= geometry.extent(d)))
+            inside = false;
+        if (!inside)
+          throw InputError(where + name + " with radius " + std::to_string(p.radius) + " is not inside the box " +
+                           box);
         for (unsigned int j = 0; j < i; ++j)
           {
-            const Tensor<1, 2> d = geometry.separation(particles[j].center, p.center);
-            if (d.norm() < p.radius + particles[j].radius)
+            // (2D: the third components are 0)
+            const double distance = geometry.separation(particles[j].center, p.center).norm();
+            if (distance < p.radius + particles[j].radius)
               throw InputError(where + name + " overlaps particle " + std::to_string(j) +
-                               " (centre distance " + std::to_string(d.norm()) + " < sum of radii " +
+                               " (centre distance " + std::to_string(distance) + " < sum of radii " +
                                std::to_string(p.radius + particles[j].radius) + ")");
           }
       }
@@ -777,8 +781,9 @@ namespace dlmfd
   void Parameters::declare_parameters(ParameterHandler &prm)
   {
     prm.declare_entry("dimension", "2", Patterns::Integer(2, 3),
-                      "2 (the paper's) or 3: the box, the fields and their output in that many dimensions "
-                      "(3D: the finite element path without particles).");
+                      "2 (the paper's) or 3: the box, the fields, the particles (disks or spheres) and their "
+                      "output in that many dimensions (3D: the finite element path; spheres with the rigidity "
+                      "multiplier on the ball mesh, a fixed surface temperature, collision model = none).");
     prm.declare_entry("discretisation", "finite element", Patterns::Selection("finite element|finite difference"),
                       "The discretisation of the model: finite element (deal.II, Section 3 in "
                       "weak form, MPI), or finite difference (the paper's half-staggered scheme of "
@@ -812,8 +817,8 @@ namespace dlmfd
     fe.parse_parameters(prm);
     solvers.parse_parameters(prm);
     output.parse_parameters(prm);
-    particles.parse_parameters(prm, file);
-    add_random_particles(geometry, particles.random, particles.particles);
+    particles.parse_parameters(prm, file, dimension);
+    add_random_particles(geometry, particles.random, particles.particles, dimension);
     // "0; 0", the default of the vector expressions, is the zero vector in 3D too
     if (dimension == 3)
       for (std::string *e : {&initial.fields.velocity, &exact.fields.velocity, &sources.momentum_source})
@@ -868,10 +873,21 @@ namespace dlmfd
       {
         if (discretisation == Discretisation::finite_difference)
           fail({}, "discretisation", "the finite-difference path is 2D (dimension = 2); in 3D use finite element");
+        // what the spheres do not have yet (particle_coupling.h): each stops with its remedy
         if (!particles.particles.empty())
-          fail({"particles"}, particles.random.number > 0 || particles.random.area_fraction > 0. ? "random suspension" :
-                                                                                                  "particles",
-               "particles are 2D so far: a 3D case runs the fluid and the temperature without particles");
+          {
+            if (particles.rigidity_multiplier != ParticleParameters::RigidityMultiplier::disk_mesh)
+              fail({"particles"}, "rigidity multiplier",
+                   "the collocation elements are 2D; in 3D use rigidity multiplier = disk mesh (the ball mesh)");
+            if (particles.thermal == ParticleParameters::ThermalCondition::solid_temperature)
+              fail({"particles"}, "temperature condition",
+                   "the solid temperature is 2D so far; in 3D use fixed surface temperature or none");
+            if (particles.collisions.model != CollisionParameters::Model::none)
+              fail({"particles", "collisions"}, "collision model",
+                   "the collision forces are 2D so far; in 3D set collision model = none (overlaps stop the run)");
+            if (particles.brownian.model != BrownianParameters::Model::none)
+              fail({"particles", "brownian motion"}, "brownian model", "Brownian motion is 2D so far; in 3D use none");
+          }
       }
     else
       {
@@ -883,6 +899,8 @@ namespace dlmfd
         for (unsigned int side = 0; side < max_sides; ++side)
           if (boundary.sides[side].wall_velocity[2] != 0.)
             fail({"boundary conditions", side_name(side)}, "wall velocity", "a third component needs dimension = 3");
+        if (particles.impulse[2] != 0.)
+          fail({"particles"}, "impulse", "a third component needs dimension = 3");
       }
     // every expression, also one the run would not evaluate (an exact
     // solution that is not enabled): a typo is reported before the set-up
@@ -977,7 +995,7 @@ namespace dlmfd
     if (particles.random.number > 0 && particles.random.area_fraction > 0.)
       fail({"particles", "random suspension"}, "area fraction",
            "give the number of particles or the area fraction of the random suspension, not both");
-    particles.check(geometry, file);
+    particles.check(geometry, file, dimension);
   }
 
   Parameters read_parameters(ParameterHandler               &prm,
@@ -1054,8 +1072,20 @@ namespace dlmfd
     std::ostringstream particles;
     particles << std::hexfloat;
     for (const auto &d : p.particles.particles)
-      particles << d.center << ' ' << d.radius << ' ' << d.velocity << ' ' << d.angular_velocity << ' '
-                << d.surface_temperature << ';';
+      {
+        // (2D: the components of the 2D description only, as before the third was stored)
+        for (unsigned int k = 0; k < p.dimension; ++k)
+          particles << (k > 0 ? " " : "") << d.center[k];
+        particles << ' ' << d.radius << ' ';
+        for (unsigned int k = 0; k < p.dimension; ++k)
+          particles << (k > 0 ? " " : "") << d.velocity[k];
+        particles << ' ';
+        if (p.dimension == 2)
+          particles << d.angular_velocity[2];
+        else
+          particles << d.angular_velocity;
+        particles << ' ' << d.surface_temperature << ';';
+      }
     boost::crc_32_type crc;
     crc.process_bytes(particles.str().data(), particles.str().size());
     p.entries.push_back("particles/(the particles) = " + std::to_string(p.particles.particles.size()) +

@@ -62,17 +62,18 @@ namespace dlmfd
       }
   }
 
-  void StateWriter::write(const std::string &name, const std::vector<dealii::Tensor<1, 2>> &values)
+  template <int dim>
+  void StateWriter::write(const std::string &name, const std::vector<dealii::Tensor<1, dim>> &values)
   {
     std::vector<double> flat;
-    flat.reserve(2 * values.size());
+    flat.reserve(dim * values.size());
     for (const auto &t : values)
-      {
-        flat.push_back(t[0]);
-        flat.push_back(t[1]);
-      }
+      for (unsigned int d = 0; d < dim; ++d)
+        flat.push_back(t[d]);
     write(name, flat);
   }
+  template void StateWriter::write(const std::string &, const std::vector<dealii::Tensor<1, 2>> &);
+  template void StateWriter::write(const std::string &, const std::vector<dealii::Tensor<1, 3>> &);
 
   void StateWriter::finish()
   {
@@ -152,16 +153,21 @@ namespace dlmfd
     return values;
   }
 
-  std::vector<dealii::Tensor<1, 2>> StateReader::tensors(const std::string &name, const long expected_size)
+  template <int dim>
+  std::vector<dealii::Tensor<1, dim>> StateReader::tensors(const std::string &name, const long expected_size)
   {
-    const auto flat = doubles(name, expected_size >= 0 ? 2 * expected_size : -1);
-    if (flat.size() % 2 != 0)
-      fail("the record <" + name + "> has an odd number of values");
-    std::vector<dealii::Tensor<1, 2>> values(flat.size() / 2);
+    const auto flat = doubles(name, expected_size >= 0 ? dim * expected_size : -1);
+    if (flat.size() % dim != 0)
+      fail("the record <" + name + "> has " + std::to_string(flat.size()) + " values, not a multiple of " +
+           std::to_string(dim));
+    std::vector<dealii::Tensor<1, dim>> values(flat.size() / dim);
     for (std::size_t i = 0; i < values.size(); ++i)
-      values[i] = dealii::Tensor<1, 2>({flat[2 * i], flat[2 * i + 1]});
+      for (unsigned int d = 0; d < dim; ++d)
+        values[i][d] = flat[dim * i + d];
     return values;
   }
+  template std::vector<dealii::Tensor<1, 2>> StateReader::tensors(const std::string &, long);
+  template std::vector<dealii::Tensor<1, 3>> StateReader::tensors(const std::string &, long);
 
   void StateReader::finish()
   {

@@ -15,7 +15,7 @@ namespace dlmfd
     /// DoF (stable, linear in the entries; a comparison sort of the millions
     /// of entries of 800 particles took 0.23 s per coupling), then each fluid
     /// DoF's few entries by multiplier DoF.
-    std::vector<CouplingOperator::Entry> merge_duplicates(const std::vector<CouplingOperator::Entry> &entries)
+    std::vector<CouplingMatrix::Entry> merge_duplicates(const std::vector<CouplingMatrix::Entry> &entries)
     {
       if (entries.empty())
         return {};
@@ -30,13 +30,13 @@ namespace dlmfd
         ++start[e.fluid_dof - lowest + 1];
       for (std::size_t k = 1; k < start.size(); ++k)
         start[k] += start[k - 1];
-      std::vector<CouplingOperator::Entry> sorted(entries.size());
+      std::vector<CouplingMatrix::Entry> sorted(entries.size());
       {
         std::vector<std::size_t> next(start.begin(), start.end() - 1);
         for (const auto &e : entries)
           sorted[next[e.fluid_dof - lowest]++] = e;
       }
-      std::vector<CouplingOperator::Entry> merged;
+      std::vector<CouplingMatrix::Entry> merged;
       merged.reserve(entries.size() / 2);
       for (std::size_t row = 0; row + 1 < start.size(); ++row)
         {
@@ -52,11 +52,12 @@ namespace dlmfd
     }
   } // namespace
 
-  CouplingOperator::CouplingOperator(const MultiplierSupport &multiplier, const DoFHandler<2> &fluid_dofs,
-                                     const AffineConstraints<double> &fluid_constraints,
-                                     const UniformCellLocator<2> &locator, MPI_Comm comm)
-    : multiplier(multiplier)
-    , comm(comm)
+  template <int dim>
+  CouplingOperator<dim>::CouplingOperator(const MultiplierSupport<dim> &multiplier, const DoFHandler<dim> &fluid_dofs,
+                                          const AffineConstraints<double> &fluid_constraints,
+                                          const UniformCellLocator<dim> &locator, MPI_Comm comm)
+    : CouplingMatrix(comm)
+    , multiplier(multiplier)
   {
     const auto &points = multiplier.points();
     const auto &fe     = fluid_dofs.get_fe();
@@ -98,7 +99,7 @@ namespace dlmfd
           continue;
         ++n_local_points;
         ++local_points[points.particle[q]];
-        typename DoFHandler<2>::active_cell_iterator fluid_cell(&fluid_dofs.get_triangulation(),
+        typename DoFHandler<dim>::active_cell_iterator fluid_cell(&fluid_dofs.get_triangulation(),
                                                                location->cell->level(), location->cell->index(),
                                                                &fluid_dofs);
         fluid_cell->get_dof_indices(fluid_dof_indices);
@@ -140,7 +141,7 @@ namespace dlmfd
                      std::to_string(points.size()) + " multiplier points were not found in the fluid mesh");
   }
 
-  void CouplingOperator::spread(const Vector<double> &lambda, TrilinosWrappers::MPI::Vector &f) const
+  void CouplingMatrix::spread(const Vector<double> &lambda, TrilinosWrappers::MPI::Vector &f) const
   {
     // called once per Uzawa iteration: the row indices are fixed, only the
     // values change
@@ -150,7 +151,7 @@ namespace dlmfd
     f.compress(VectorOperation::add);
   }
 
-  void CouplingOperator::spread_on_dirichlet_rows(const Vector<double> &lambda,
+  void CouplingMatrix::spread_on_dirichlet_rows(const Vector<double> &lambda,
                                                   const AffineConstraints<double> &fluid_constraints,
                                                   TrilinosWrappers::MPI::Vector &f) const
   {
@@ -171,13 +172,13 @@ namespace dlmfd
     f.compress(VectorOperation::add);
   }
 
-  void CouplingOperator::sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
+  void CouplingMatrix::sample(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
   {
     sample_on_this_rank(u, s);
     Utilities::MPI::sum(s, comm, s);
   }
 
-  void CouplingOperator::sample_on_this_rank(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
+  void CouplingMatrix::sample_on_this_rank(const TrilinosWrappers::MPI::Vector &u, Vector<double> &s) const
   {
     // called once per Uzawa iteration: the local index of each entry's
     // fluid DoF in u's (ghosted) map is looked up once per map and kept
@@ -203,8 +204,9 @@ namespace dlmfd
       s(plain[k].multiplier_dof) += plain[k].value * values[(*lids)[k]];
   }
 
-  Vector<double> CouplingOperator::project(
-    const std::function<double(const Point<2> &, unsigned int, unsigned int)> &f) const
+  template <int dim>
+  Vector<double> CouplingOperator<dim>::project(
+    const std::function<double(const Point<dim> &, unsigned int, unsigned int)> &f) const
   {
     const auto    &points = multiplier.points();
     Vector<double> g(multiplier_mass.size());
@@ -217,7 +219,7 @@ namespace dlmfd
     return g;
   }
 
-  Vector<double> CouplingOperator::schur_diagonal(const TrilinosWrappers::MPI::Vector &inverse_mass) const
+  Vector<double> CouplingMatrix::schur_diagonal(const TrilinosWrappers::MPI::Vector &inverse_mass) const
   {
     Vector<double> d(multiplier_mass.size());
     for (const auto &e : per_point)
@@ -226,7 +228,7 @@ namespace dlmfd
     return d;
   }
 
-  double CouplingOperator::sum_of_entries() const
+  double CouplingMatrix::sum_of_entries() const
   {
     double s = 0;
     for (const auto &e : plain)
@@ -234,4 +236,6 @@ namespace dlmfd
     return Utilities::MPI::sum(s, comm);
   }
 
+  template class CouplingOperator<2>;
+  template class CouplingOperator<3>;
 } // namespace dlmfd

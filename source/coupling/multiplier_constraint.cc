@@ -11,9 +11,10 @@
 
 namespace dlmfd
 {
-  MultiplierConstraint::MultiplierConstraint(const std::string &name, const MultiplierSupport &multiplier,
-                                             const FluidField<2> &field, const UniformCellLocator<2> &locator,
-                                             const ParticleParameters &parameters, MPI_Comm comm)
+  template <int dim>
+  MultiplierConstraint<dim>::MultiplierConstraint(const std::string &name, const MultiplierSupport<dim> &multiplier,
+                                                  const FluidField<dim> &field, const UniformCellLocator<dim> &locator,
+                                                  const ParticleParameters &parameters, MPI_Comm comm)
     : name(name)
     , multiplier_support(multiplier)
     , field(field)
@@ -27,27 +28,31 @@ namespace dlmfd
     update_geometry();
   }
 
-  void MultiplierConstraint::update_geometry()
+  template <int dim>
+  void MultiplierConstraint<dim>::update_geometry()
   {
     const ProfileScope scope(name + ": locate points, assemble and factorise A");
     {
       const ProfileScope locate(name + ": locate points, coupling entries");
-      C = std::make_unique<CouplingOperator>(multiplier_support, *field.dof_handler, *field.constraints, locator, comm);
+      C = std::make_unique<CouplingOperator<dim>>(multiplier_support, *field.dof_handler, *field.constraints, locator, comm);
     }
     {
       const ProfileScope assemble(name + ": assemble A");
-      schur_matrix.reinit(*C, multiplier_support, field, comm);
+      schur_matrix.reinit(*C, multiplier_support, field.dof_handler->locally_owned_dofs(), *field.inverse_lumped_mass,
+                          comm);
     }
     const ProfileScope factorise(name + ": factorise A");
     schur_matrix.factorise(name);
   }
 
-  void MultiplierConstraint::add_old_multiplier_force(TrilinosWrappers::MPI::Vector &f) const
+  template <int dim>
+  void MultiplierConstraint<dim>::add_old_multiplier_force(TrilinosWrappers::MPI::Vector &f) const
   {
     C->spread(lambda, f);
   }
 
-  std::string MultiplierConstraint::failure_message(const unsigned int iterations, const double residual,
+  template <int dim>
+  std::string MultiplierConstraint<dim>::failure_message(const unsigned int iterations, const double residual,
                                                     const double target, const double time) const
   {
     char m[256];
@@ -58,7 +63,8 @@ namespace dlmfd
     return m;
   }
 
-  unsigned int MultiplierConstraint::solve(const TrilinosWrappers::MPI::Vector &b, const double target,
+  template <int dim>
+  unsigned int MultiplierConstraint<dim>::solve(const TrilinosWrappers::MPI::Vector &b, const double target,
                                            const double dt, const double time, TrilinosWrappers::MPI::Vector &x) const
   {
     using VectorType = TrilinosWrappers::MPI::Vector;
@@ -77,7 +83,8 @@ namespace dlmfd
                     });
   }
 
-  unsigned int MultiplierConstraint::solve_with_bodies(const double target, const double dt, const double time,
+  template <int dim>
+  unsigned int MultiplierConstraint<dim>::solve_with_bodies(const double target, const double dt, const double time,
                                                        FreeParticles &bodies, TrilinosWrappers::MPI::Vector &dlambda)
   {
     using VectorType             = TrilinosWrappers::MPI::Vector;
@@ -86,38 +93,41 @@ namespace dlmfd
     const VectorType     &layout = schur_matrix.layout();
     const auto           &owned_list = schur_matrix.owned_list();
     const unsigned int    N      = R.n_particles();
-    const unsigned int    m      = 3 * N;
+    const unsigned int    n_modes = R.n_modes();
+    const unsigned int    m      = n_modes * N;
     const auto           &particle = R.particle_of_dof();
     unsigned int          iterations = 0;
 
     // the particle blocks R_p^T A_pp^-1 R_p + K_p/dt of S, from A_pp^-1 R e_k
     // over all particles at once (the blocks are apart), inverted
-    std::vector<FullMatrix<double>> inverse_blocks(N, FullMatrix<double>(3, 3)), S_blocks(N, FullMatrix<double>(3, 3));
+    std::vector<FullMatrix<double>> inverse_blocks(N, FullMatrix<double>(n_modes, n_modes)),
+      S_blocks(N, FullMatrix<double>(n_modes, n_modes));
     {
       const ProfileScope scope(name + ": particle blocks of S");
-      Vector<double> e(m), local(9 * N);
-      VectorType     Re(layout), z(layout);
-      for (unsigned int k = 0; k < 3; ++k)
+      const unsigned int block_size = n_modes * n_modes;
+      Vector<double>     e(m), local(block_size * N);
+      VectorType         Re(layout), z(layout);
+      for (unsigned int k = 0; k < n_modes; ++k)
         {
           e = 0.;
           for (unsigned int p = 0; p < N; ++p)
-            e(3 * p + k) = 1.;
+            e(n_modes * p + k) = 1.;
           R.apply(e, Re);
           blocks.apply_inverse(Re, z, dt);
           const double *z_values = z.trilinos_vector()[0];
           for (unsigned int i = 0; i < owned_list.size(); ++i)
-            for (unsigned int l = 0; l < 3; ++l)
-              local(9 * particle[owned_list[i]] + 3 * l + k) += R.weight(owned_list[i], l) * z_values[i];
+            for (unsigned int l = 0; l < n_modes; ++l)
+              local(block_size * particle[owned_list[i]] + n_modes * l + k) += R.weight(owned_list[i], l) * z_values[i];
         }
       // each particle's block comes from its owner alone
       Utilities::MPI::sum(local, comm, local);
       for (unsigned int p = 0; p < N; ++p)
         {
-          for (unsigned int l = 0; l < 3; ++l)
-            for (unsigned int k = 0; k < 3; ++k)
-              S_blocks[p](l, k) = local(9 * p + 3 * l + k);
-          for (unsigned int k = 0; k < 3; ++k)
-            S_blocks[p](k, k) += bodies.mass_over_dt(3 * p + k);
+          for (unsigned int l = 0; l < n_modes; ++l)
+            for (unsigned int k = 0; k < n_modes; ++k)
+              S_blocks[p](l, k) = local(block_size * p + n_modes * l + k);
+          for (unsigned int k = 0; k < n_modes; ++k)
+            S_blocks[p](k, k) += bodies.mass_over_dt(n_modes * p + k);
           S_blocks[p].symmetrize();
           inverse_blocks[p].invert(S_blocks[p]);
         }
@@ -144,9 +154,9 @@ namespace dlmfd
     const auto block_jacobi = [&](Vector<double> &z, const Vector<double> &r) {
       z.reinit(m);
       for (unsigned int p = 0; p < N; ++p)
-        for (unsigned int k = 0; k < 3; ++k)
-          for (unsigned int l = 0; l < 3; ++l)
-            z(3 * p + k) += inverse_blocks[p](k, l) * r(3 * p + l);
+        for (unsigned int k = 0; k < n_modes; ++k)
+          for (unsigned int l = 0; l < n_modes; ++l)
+            z(n_modes * p + k) += inverse_blocks[p](k, l) * r(n_modes * p + l);
     };
 
     // S W = R^T mu_0 - b
@@ -176,7 +186,8 @@ namespace dlmfd
     return iterations;
   }
 
-  UzawaResult MultiplierConstraint::enforce(const Vector<double> &g, const double dt, const double time,
+  template <int dim>
+  UzawaResult MultiplierConstraint<dim>::enforce(const Vector<double> &g, const double dt, const double time,
                                             FreeParticles *bodies)
   {
     using VectorType = TrilinosWrappers::MPI::Vector;
@@ -205,17 +216,18 @@ namespace dlmfd
       {
         // |R_k V_k| for the velocity V_k the forcing alone would give, per
         // particle and mode (each particle's DoFs on its owner; the max over the ranks)
-        const RigidMotions &R = *bodies->motions;
-        const unsigned int  N = R.n_particles();
-        std::vector<double> RR(3 * N, 0.), RDR(3 * N, 0.);
+        const RigidMotions &R       = *bodies->motions;
+        const unsigned int  N       = R.n_particles();
+        const unsigned int  n_modes = R.n_modes();
+        std::vector<double> RR(n_modes * N, 0.), RDR(n_modes * N, 0.);
         for (const auto j : owned_list)
-          for (unsigned int k = 0; k < 3; ++k)
+          for (unsigned int k = 0; k < n_modes; ++k)
             {
               const double w = R.weight(j, k);
-              RR[3 * R.particle_of_dof()[j] + k] += w * w;
-              RDR[3 * R.particle_of_dof()[j] + k] += w * w / (schur_matrix.diagonal()(j) * dt);
+              RR[n_modes * R.particle_of_dof()[j] + k] += w * w;
+              RDR[n_modes * R.particle_of_dof()[j] + k] += w * w / (schur_matrix.diagonal()(j) * dt);
             }
-        for (unsigned int i = 0; i < 3 * N; ++i)
+        for (unsigned int i = 0; i < n_modes * N; ++i)
           if (RR[i] > 0.)
             {
               const double V = std::abs(bodies->rhs(i)) / (RDR[i] + std::abs(bodies->mass_over_dt(i)));
@@ -259,14 +271,15 @@ namespace dlmfd
     return last_result;
   }
 
-  void RigidMotions::reinit(const MultiplierSupport &support, const Vector<double> &translation_weights,
-                            const Vector<double> &rotation_weights, const unsigned int n_particles,
+  void RigidMotions::reinit(const MultiplierDofs &support, const Vector<double> &translation_weights,
+                            const std::vector<Vector<double>> &rotation_weights, const unsigned int n_particles,
                             const SchurMatrix &multiplier_partition)
   {
     partition   = &multiplier_partition;
     n_particle  = n_particles;
     translation = translation_weights;
     rotation    = rotation_weights;
+    n_mode      = support.n_components() + rotation.size();
     const unsigned int n = translation.size();
     particle.resize(n);
     component.resize(n);
@@ -277,21 +290,37 @@ namespace dlmfd
       }
   }
 
+  double RigidMotions::mode_sum(const unsigned int j, const Vector<double> &V) const
+  {
+    const unsigned int first = n_mode * particle[j];
+    double             v     = translation(j) * V(first + component[j]);
+    const unsigned int dim   = n_mode - rotation.size();
+    for (unsigned int r = 0; r < rotation.size(); ++r)
+      v += rotation[r](j) * V(first + dim + r);
+    return v;
+  }
+
+  void RigidMotions::add_transpose(const unsigned int j, const double lambda_j, Vector<double> &RtL) const
+  {
+    const unsigned int first = n_mode * particle[j];
+    RtL(first + component[j]) += translation(j) * lambda_j;
+    const unsigned int dim = n_mode - rotation.size();
+    for (unsigned int r = 0; r < rotation.size(); ++r)
+      RtL(first + dim + r) += rotation[r](j) * lambda_j;
+  }
+
   void RigidMotions::apply(const Vector<double> &V, Vector<double> &RV) const
   {
     RV.reinit(translation.size());
     for (unsigned int j = 0; j < RV.size(); ++j)
-      RV(j) = translation(j) * V(3 * particle[j] + component[j]) + rotation(j) * V(3 * particle[j] + 2);
+      RV(j) = mode_sum(j, V);
   }
 
   void RigidMotions::apply_transpose(const Vector<double> &lambda, Vector<double> &RtL) const
   {
-    RtL.reinit(3 * n_particle);
+    RtL.reinit(n_mode * n_particle);
     for (unsigned int j = 0; j < lambda.size(); ++j)
-      {
-        RtL(3 * particle[j] + component[j]) += translation(j) * lambda(j);
-        RtL(3 * particle[j] + 2) += rotation(j) * lambda(j);
-      }
+      add_transpose(j, lambda(j), RtL);
   }
 
   void RigidMotions::apply(const Vector<double> &V, TrilinosWrappers::MPI::Vector &RV) const
@@ -299,10 +328,7 @@ namespace dlmfd
     const auto &owned = partition->owned_list();
     double     *values = RV.trilinos_vector()[0];
     for (unsigned int l = 0; l < owned.size(); ++l)
-      {
-        const auto j = owned[l];
-        values[l]    = translation(j) * V(3 * particle[j] + component[j]) + rotation(j) * V(3 * particle[j] + 2);
-      }
+      values[l] = mode_sum(owned[l], V);
   }
 
   void RigidMotions::apply_transpose(const TrilinosWrappers::MPI::Vector &lambda, Vector<double> &RtL) const
@@ -311,13 +337,12 @@ namespace dlmfd
     // to each particle's value, which is the same on every partition
     const auto   &owned  = partition->owned_list();
     const double *values = lambda.trilinos_vector()[0];
-    RtL.reinit(3 * n_particle);
+    RtL.reinit(n_mode * n_particle);
     for (unsigned int l = 0; l < owned.size(); ++l)
-      {
-        const auto j = owned[l];
-        RtL(3 * particle[j] + component[j]) += translation(j) * values[l];
-        RtL(3 * particle[j] + 2) += rotation(j) * values[l];
-      }
+      add_transpose(owned[l], values[l], RtL);
     Utilities::MPI::sum(RtL, partition->communicator(), RtL);
   }
+
+  template class MultiplierConstraint<2>;
+  template class MultiplierConstraint<3>;
 } // namespace dlmfd

@@ -4,7 +4,7 @@
 
 namespace dlmfd
 {
-  void ParticleBlocks::update(const SchurMatrix &A, const MultiplierSupport &support)
+  void ParticleBlocks::update(const SchurMatrix &A, const MultiplierDofs &support)
   {
     // A's block of this rank with the entries between different particles
     // set to zero (the sparsity stays: it is A's)

@@ -9,38 +9,65 @@
 namespace dlmfd
 {
 
-  ParticleCoupling::ParticleCoupling(const Parameters &parameters, const FluidMesh<2> &mesh, FlowDiscretisation<2> &flow,
-                                     TemperatureDiscretisation<2> &temperature)
+  namespace
+  {
+    /// The velocity field of rotation k at the offset r: e_z x r in 2D,
+    /// e_k x r in 3D.
+    template <int dim>
+    Tensor<1, dim> rotation_mode(const unsigned int k, const Tensor<1, dim> &r)
+    {
+      if constexpr (dim == 2)
+        return cross(1., r);
+      else
+        {
+          Tensor<1, 3> e;
+          e[k] = 1.;
+          return cross(e, r);
+        }
+    }
+  } // namespace
+
+  template <int dim>
+  ParticleCoupling<dim>::ParticleCoupling(const Parameters &parameters, const FluidMesh<dim> &mesh,
+                                          FlowDiscretisation<dim> &flow, TemperatureDiscretisation<dim> &temperature)
     : parameters(parameters)
     , mesh(mesh)
     , motion(parameters, mesh.cell_size())
     , state(motion.particles())
     , locator(mesh)
-    , collisions(parameters, mesh.cell_size(), mesh.communicator())
+    , neighbours(parameters.geometry)
+    , walls(parameters)
     , comm(mesh.communicator())
   {
-    const auto &pp = parameters.particles;
-    const MultiplierSupport *rigid_support = nullptr;
+    const auto                   &pp            = parameters.particles;
+    const MultiplierSupport<dim> *rigid_support = nullptr;
+    if constexpr (dim == 2)
+      collisions = std::make_unique<CollisionModel>(parameters, mesh.cell_size(), mesh.communicator());
     if (pp.rigidity_multiplier == ParticleParameters::RigidityMultiplier::disk_mesh)
       {
-        disk          = std::make_unique<LagrangianMesh<2, 2>>(state, pp, mesh.cell_size(), 2);
+        disk          = std::make_unique<LagrangianMesh<dim, dim>>(state, pp, mesh.cell_size(), dim);
         rigid_support = disk.get();
       }
-    else
+    else if constexpr (dim == 2)
       {
         collocation   = std::make_unique<CollocationElements>(state, pp, mesh.cell_size());
         rigid_support = collocation.get();
       }
-    rigid = std::make_unique<MultiplierConstraint>("rigidity", *rigid_support, flow.multiplier_field(), locator, pp,
-                                                   comm);
+    AssertThrow(rigid_support, ExcMessage("the collocation elements are 2D")); // (Parameters::check)
+    rigid = std::make_unique<MultiplierConstraint<dim>>("rigidity", *rigid_support, flow.multiplier_field(), locator,
+                                                        pp, comm);
     if (pp.thermal == ParticleParameters::ThermalCondition::fixed_surface_temperature)
       {
-        surface = std::make_unique<LagrangianMesh<1, 2>>(state, pp, mesh.cell_size(), 1);
-        thermal = std::make_unique<MultiplierConstraint>("surface temperature", *surface,
-                                                         temperature.multiplier_field(), locator, pp, comm);
+        surface = std::make_unique<LagrangianMesh<dim - 1, dim>>(state, pp, mesh.cell_size(), 1);
+        thermal = std::make_unique<MultiplierConstraint<dim>>("surface temperature", *surface,
+                                                              temperature.multiplier_field(), locator, pp, comm);
       }
     if (pp.thermal == ParticleParameters::ThermalCondition::solid_temperature)
-      solid = std::make_unique<SolidTemperature>(state, parameters, mesh.cell_size(), temperature, locator, comm);
+      {
+        if constexpr (dim == 2)
+          solid = std::make_unique<SolidTemperature>(state, parameters, mesh.cell_size(), temperature, locator, comm);
+        AssertThrow(solid, ExcMessage("the solid temperature is 2D")); // (Parameters::check)
+      }
     const auto tfield       = temperature.multiplier_field();
     temperature_dofs        = tfield.dof_handler;
     temperature_constraints = tfield.constraints;
@@ -52,30 +79,33 @@ namespace dlmfd
       {
         ParticleParameters sampling = pp;
         sampling.quadrature         = ParticleParameters::MultiplierQuadrature::gauss;
-        temperature_disk = std::make_unique<LagrangianMesh<2, 2>>(state, sampling, mesh.cell_size(), 1);
+        temperature_disk = std::make_unique<LagrangianMesh<dim, dim>>(state, sampling, mesh.cell_size(), 1);
       }
 
     // collisions act between free particles only
-    if (free_motion())
-      collisions.check_particles(state);
+    if constexpr (dim == 2)
+      if (free_motion())
+        collisions->check_particles(state);
     update_geometry();
   }
 
-  void ParticleCoupling::update_geometry()
+  template <int dim>
+  void ParticleCoupling<dim>::update_geometry()
   {
     const ProfileScope scope("particles: rigid targets, motions and blocks");
     const auto &C = rigid->coupling();
     {
       const ProfileScope targets_scope("particles: rigid targets and torque weights");
       // (53): u = U + omega x r, sampled like the fluid velocity
-      rigid_target = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
+      rigid_target = C.project([this](const Point<dim> &x, const unsigned int c, const unsigned int p) {
         return state[p].rigid_velocity(x)[c];
       });
-      // torque = -int r x lambda = -sum_j lambda_j int psi_j (e_z x r)_c
-      torque_weights = C.project([this](const Point<2> &x, const unsigned int c, const unsigned int p) {
-        const Tensor<1, 2> r = x - state[p].center;
-        return c == 0 ? -r[1] : r[0];
-      });
+      // torque_k = -(int r x lambda)_k = -sum_j lambda_j int psi_j (e_k x r)_c
+      torque_weights.resize(n_rotations(dim));
+      for (unsigned int k = 0; k < n_rotations(dim); ++k)
+        torque_weights[k] = C.project([this, k](const Point<dim> &x, const unsigned int c, const unsigned int p) {
+          return rotation_mode<dim>(k, x - state[p].center)[c];
+        });
     }
     if (free_motion())
       {
@@ -91,72 +121,86 @@ namespace dlmfd
     if (thermal)
       // (62): int_dP T_b zeta
       temperature_target =
-        thermal->coupling().project([this](const Point<2> &, unsigned int, const unsigned int p) {
+        thermal->coupling().project([this](const Point<dim> &, unsigned int, const unsigned int p) {
           return state[p].surface_temperature;
         });
     if (temperature_disk)
-      temperature_sampling = std::make_unique<CouplingOperator>(*temperature_disk, *temperature_dofs,
-                                                                *temperature_constraints, locator, comm);
+      temperature_sampling = std::make_unique<CouplingOperator<dim>>(*temperature_disk, *temperature_dofs,
+                                                                     *temperature_constraints, locator, comm);
   }
 
-  void ParticleCoupling::add_temperature_force(TrilinosWrappers::MPI::Vector &f) const
+  template <int dim>
+  void ParticleCoupling<dim>::add_temperature_force(TrilinosWrappers::MPI::Vector &f) const
   {
     if (thermal)
       thermal->add_old_multiplier_force(f);
   }
 
-  void ParticleCoupling::enforce_surface_temperature(const double dt, const double time)
+  template <int dim>
+  void ParticleCoupling<dim>::enforce_surface_temperature(const double dt, const double time)
   {
     if (thermal)
       thermal->enforce(temperature_target, dt, time);
   }
 
-  void ParticleCoupling::add_velocity_force(TrilinosWrappers::MPI::Vector &f) const
+  template <int dim>
+  void ParticleCoupling<dim>::add_velocity_force(TrilinosWrappers::MPI::Vector &f) const
   {
     rigid->add_old_multiplier_force(f);
   }
 
-  void ParticleCoupling::enforce_rigidity(const unsigned int step, const double dt, const double time, const FieldLevels<2> &temperature)
+  template <int dim>
+  void ParticleCoupling<dim>::enforce_rigidity(const unsigned int step, const double dt, const double time,
+                                               const FieldLevels<dim> &temperature)
   {
     if (!free_motion())
       {
         rigid->enforce(rigid_target, dt, time);
         // the short-range forces the given motion meets (diagnostics only)
-        collisions.evaluate(state);
+        if constexpr (dim == 2)
+          collisions->evaluate(state);
         return;
       }
     // (52) for every free particle: K (V^{n+1} - V^n)/dt = F - R^T lambda^{n+1}
-    const auto  &pp    = parameters.particles;
-    const auto  &phys  = parameters.physics;
-    const Tensor<1, 2> g_hat = to_dim<2>(phys.gravity_direction);
-    const double beta  = (pp.density_ratio * pp.thermal_expansion_ratio - 1.) * phys.buoyancy_coefficient();
+    const auto          &pp    = parameters.particles;
+    const auto          &phys  = parameters.physics;
+    const Tensor<1, dim> g_hat = to_dim<dim>(phys.gravity_direction);
+    const double beta = (pp.density_ratio * pp.thermal_expansion_ratio - 1.) * phys.buoyancy_coefficient();
 
-    // int_P T and int_P T g.(e_z x r) at 3/2 T^n - 1/2 T^{n-1}, from the scalar disk mesh
-    std::vector<double> T_integral(state.size(), 0.), T_moment(state.size(), 0.);
-    if (solid && beta != 0.)
-      {
-        T_integral = solid->extrapolated_integral([](const Point<2> &, unsigned int) { return 1.; });
-        T_moment   = solid->extrapolated_integral([&](const Point<2> &x, const unsigned int p) {
-          const Tensor<1, 2> r = x - state[p].center;
-          return -g_hat[0] * r[1] + g_hat[1] * r[0];
-        });
-      }
-    else if (temperature_sampling && beta != 0.)
+    // int_P T and int_P T g.(e_k x r) at 3/2 T^n - 1/2 T^{n-1}, from the scalar ball mesh
+    std::vector<double>             T_integral(state.size(), 0.);
+    std::vector<AngularVector<dim>> T_moment(state.size(), AngularVector<dim>());
+    if constexpr (dim == 2)
+      if (solid && beta != 0.)
+        {
+          T_integral = solid->extrapolated_integral([](const Point<2> &, unsigned int) { return 1.; });
+          T_moment   = solid->extrapolated_integral([&](const Point<2> &x, const unsigned int p) {
+            const Tensor<1, 2> r = x - state[p].center;
+            return -g_hat[0] * r[1] + g_hat[1] * r[0];
+          });
+        }
+    if (!solid && temperature_sampling && beta != 0.)
       {
         Vector<double> s_now, s_old;
         temperature_sampling->sample(*temperature.current, s_now);
         temperature_sampling->sample(*temperature.previous, s_old);
-        const auto moment = temperature_sampling->project([&](const Point<2> &x, unsigned int, const unsigned int p) {
-          const Tensor<1, 2> r = x - state[p].center;
-          return -g_hat[0] * r[1] + g_hat[1] * r[0];
-        });
+        std::vector<Vector<double>> moment(n_rotations(dim));
+        for (unsigned int k = 0; k < n_rotations(dim); ++k)
+          moment[k] = temperature_sampling->project([&](const Point<dim> &x, unsigned int, const unsigned int p) {
+            const Tensor<1, dim> r = x - state[p].center;
+            if constexpr (dim == 2)
+              return -g_hat[0] * r[1] + g_hat[1] * r[0]; // (written out: the digits of the 2D cases)
+            else
+              return g_hat * rotation_mode<dim>(k, r);
+          });
         const auto &m = temperature_sampling->lumped_mass();
         for (unsigned int j = 0; j < s_now.size(); ++j)
           {
             const unsigned int p = temperature_disk->particle_of_dof(j);
             const double       T = 1.5 * s_now(j) - 0.5 * s_old(j); // int T psi_j
             T_integral[p] += T;
-            T_moment[p] += T * moment(j) / m(j); // nodal value of g.(e_z x r)
+            for (unsigned int k = 0; k < n_rotations(dim); ++k)
+              rotation_component_of(T_moment[p], k) += T * moment[k](j) / m(j); // nodal value of g.(e_k x r)
           }
       }
 
@@ -167,48 +211,64 @@ namespace dlmfd
     rigid_motions.apply_transpose(rigid->multiplier(), R_lambda);
     motion.particle_equations(step, dt, R_lambda, T_integral, T_moment, bodies.mass_over_dt, bodies.rhs);
     // soft contact: the last step's contact force (none before the first step)
-    if (const auto *contact = collisions.fluid_step_force(); contact && contact->size() == state.size())
+    if (const auto *contact = collisions ? collisions->fluid_step_force() : nullptr;
+        contact && contact->size() == state.size())
       for (unsigned int p = 0; p < state.size(); ++p)
         for (unsigned int k = 0; k < 3; ++k)
           bodies.rhs(3 * p + k) += (*contact)[p][k];
     rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
     motion.set_velocities(bodies.velocity, dt);
     // (72): U^{n+1} from U* with the lubrication and repulsive forces
-    const ProfileScope scope("particles: collision sub-step (72)");
-    collisions.step(state, motion.old_velocities(), motion.old_angular_velocities(), dt);
+    if constexpr (dim == 2)
+      {
+        const ProfileScope scope("particles: collision sub-step (72)");
+        collisions->step(state, motion.old_velocities(), motion.old_angular_velocities(), dt);
+      }
   }
 
-  void ParticleCoupling::move_particles(const double dt, const double time)
+  template <int dim>
+  void ParticleCoupling<dim>::move_particles(const double dt, const double time)
   {
     if (parameters.particles.motion == ParticleParameters::Motion::fixed)
       return;
     {
       const ProfileScope scope("particles: move, overlap check");
       // free particles move as the collision sub-steps integrated them (soft contact), else by (52)
-      if (free_motion())
-        motion.move(dt, time, collisions.displacement(), collisions.rotation());
+      if constexpr (dim == 2)
+        {
+          if (free_motion())
+            motion.move(dt, time, collisions->displacement(), collisions->rotation());
+          else
+            motion.move(dt, time);
+          collisions->check_overlap(state, time, free_motion());
+        }
       else
-        motion.move(dt, time);
-      collisions.check_overlap(state, time, free_motion());
+        {
+          motion.move(dt, time);
+          check_overlaps(state, neighbours, walls, 0., "collision model = none", time);
+        }
     }
     update_positions();
   }
 
-  void ParticleCoupling::shift_up(const double distance)
+  template <int dim>
+  void ParticleCoupling<dim>::shift_up(const double distance)
   {
     motion.shift_up(distance);
     shifted += distance;
     update_positions();
   }
 
-  void ParticleCoupling::update_positions()
+  template <int dim>
+  void ParticleCoupling<dim>::update_positions()
   {
     {
       const ProfileScope scope("particles: move the Lagrangian meshes");
       if (disk)
         disk->move(state);
-      if (collocation)
-        collocation->move(state);
+      if constexpr (dim == 2)
+        if (collocation)
+          collocation->move(state);
     }
     rigid->update_geometry();
     if (surface)
@@ -218,8 +278,9 @@ namespace dlmfd
       }
     if (temperature_disk)
       temperature_disk->move(state);
-    if (solid)
-      solid->move(state);
+    if constexpr (dim == 2)
+      if (solid)
+        solid->move(state);
     update_geometry();
   }
 
@@ -252,10 +313,12 @@ namespace dlmfd
     }
   } // namespace
 
-  void ParticleCoupling::save(StateWriter &out) const
+  template <int dim>
+  void ParticleCoupling<dim>::save(StateWriter &out) const
   {
     motion.save(out);
-    collisions.save(out);
+    if (collisions)
+      collisions->save(out);
     rigid->save(out);
     if (thermal)
       thermal->save(out);
@@ -267,10 +330,12 @@ namespace dlmfd
     save_series(out, "solid_series", solid_series);
   }
 
-  void ParticleCoupling::load(StateReader &in)
+  template <int dim>
+  void ParticleCoupling<dim>::load(StateReader &in)
   {
     motion.load(in);
-    collisions.load(in);
+    if (collisions)
+      collisions->load(in);
     rigid->load(in);
     if (thermal)
       thermal->load(in);
@@ -283,9 +348,13 @@ namespace dlmfd
     update_positions();
   }
 
-  std::vector<ParticleCoupling::Diagnostics> ParticleCoupling::diagnostics() const
+  template <int dim>
+  std::vector<typename ParticleCoupling<dim>::Diagnostics> ParticleCoupling<dim>::diagnostics() const
   {
-    return particle_diagnostics(motion, *rigid, torque_weights, collisions, thermal.get(), solid.get(),
+    std::vector<std::array<double, n_rigid_modes(dim)>> contact_forces;
+    if constexpr (dim == 2)
+      contact_forces = collisions->last_force();
+    return particle_diagnostics(motion, *rigid, torque_weights, contact_forces, thermal.get(), solid.get(),
                                 parameters.physics.peclet);
   }
 
@@ -294,8 +363,8 @@ namespace dlmfd
     /// DataOut that writes each cell of a Lagrangian mesh into the periodic
     /// box: a particle that straddles x = L is drawn in two pieces, one at
     /// each end (cells whose centre is beyond L go to the start).
-    template <int dim>
-    class PeriodicDataOut : public DataOut<dim, 2>
+    template <int dim, int spacedim>
+    class PeriodicDataOut : public DataOut<dim, spacedim>
     {
     public:
       void wrap_into_period(const double length)
@@ -321,19 +390,19 @@ namespace dlmfd
     /// @p directory and rewrites the PVD series @p pvd_name. With a
     /// @p mapping, each cell is drawn through it in @p subdivisions pieces
     /// per direction (a curved Q2 solid mesh); else its vertices only.
-    template <int dim>
-    void write_lagrangian_vtu(PeriodicDataOut<dim> &out, const Triangulation<dim, 2> &tria,
+    template <int dim, int spacedim>
+    void write_lagrangian_vtu(PeriodicDataOut<dim, spacedim> &out, const Triangulation<dim, spacedim> &tria,
                               const GeometryParameters &geometry, const std::string &directory,
                               const std::string &name, const std::string &pvd_name, const double time,
                               std::vector<std::pair<double, std::string>> &series,
-                              const Mapping<dim, 2> *mapping = nullptr, const unsigned int subdivisions = 1)
+                              const Mapping<dim, spacedim> *mapping = nullptr, const unsigned int subdivisions = 1)
     {
       Vector<float> id(tria.n_active_cells());
       for (const auto &cell : tria.active_cell_iterators())
         id[cell->active_cell_index()] = cell->material_id();
       out.add_data_vector(id, "particle");
       if (mapping)
-        out.build_patches(*mapping, subdivisions, DataOut<dim, 2>::curved_inner_cells);
+        out.build_patches(*mapping, subdivisions, DataOut<dim, spacedim>::curved_inner_cells);
       else
         out.build_patches();
       if (geometry.periodic_in_x)
@@ -346,7 +415,8 @@ namespace dlmfd
     }
   } // namespace
 
-  void ParticleCoupling::write_meshes(const std::string &directory, const unsigned int step, const double time)
+  template <int dim>
+  void ParticleCoupling<dim>::write_meshes(const std::string &directory, const unsigned int step, const double time)
   {
     if (Utilities::MPI::this_mpi_process(comm) != 0)
       return;
@@ -354,27 +424,28 @@ namespace dlmfd
     std::snprintf(number, sizeof(number), "%06u", step);
     if (disk)
     {
-      PeriodicDataOut<2> out;
+      PeriodicDataOut<dim, dim> out;
       out.attach_dof_handler(disk->dof_handler());
       const std::vector<DataComponentInterpretation::DataComponentInterpretation> kind(
-        2, DataComponentInterpretation::component_is_part_of_vector);
-      out.add_data_vector(rigid->multiplier(), std::vector<std::string>(2, "lambda"),
-                          DataOut<2>::type_dof_data, kind);
+        dim, DataComponentInterpretation::component_is_part_of_vector);
+      out.add_data_vector(rigid->multiplier(), std::vector<std::string>(dim, "lambda"),
+                          DataOut<dim>::type_dof_data, kind);
       write_lagrangian_vtu(out, disk->triangulation(), parameters.geometry, directory, std::string("particle_disks_") + number + ".vtu",
                            "particle_disks.pvd", time, disk_series);
     }
     if (surface)
       {
-        PeriodicDataOut<1> out;
+        PeriodicDataOut<dim - 1, dim> out;
         out.attach_dof_handler(surface->dof_handler());
         out.add_data_vector(thermal->multiplier(), "lambda_T");
         write_lagrangian_vtu(out, surface->triangulation(), parameters.geometry, directory,
                              std::string("particle_surfaces_") + number + ".vtu", "particle_surfaces.pvd", time,
                              surface_series);
       }
+    if constexpr (dim == 2)
     if (solid)
       {
-        PeriodicDataOut<2> out;
+        PeriodicDataOut<2, 2> out;
         out.attach_dof_handler(solid->mesh().dof_handler());
         out.add_data_vector(solid->temperature(), "T_s");
         out.add_data_vector(solid->multiplier(), "lambda_T");
@@ -385,4 +456,6 @@ namespace dlmfd
                              solid_series, q2 ? &mesh.mapping() : nullptr, mesh.fe().degree);
       }
   }
+  template class ParticleCoupling<2>;
+  template class ParticleCoupling<3>;
 } // namespace dlmfd

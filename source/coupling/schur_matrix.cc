@@ -12,7 +12,7 @@ namespace dlmfd
 {
   namespace
   {
-    using Entry = CouplingOperator::Entry;
+    using Entry = CouplingMatrix::Entry;
 
     /// Entries travel between ranks as (row, column, value) triples of
     /// doubles (DoF indices are below 2^53: exact).
@@ -105,8 +105,8 @@ namespace dlmfd
     }
   } // namespace
 
-  void SchurMatrix::reinit(const CouplingOperator &C, const MultiplierSupport &support, const FluidField<2> &field,
-                           const MPI_Comm communicator)
+  void SchurMatrix::reinit(const CouplingMatrix &C, const MultiplierDofs &support, const IndexSet &fluid_owned,
+                           const TrilinosWrappers::MPI::Vector &inverse_lumped_mass, const MPI_Comm communicator)
   {
     comm                     = communicator;
     const unsigned int rank  = Utilities::MPI::this_mpi_process(comm);
@@ -114,7 +114,6 @@ namespace dlmfd
     const unsigned int n     = support.n_dofs();
 
     // 1. the complete fluid rows on their owners, scaled by M_L^-1/2
-    const IndexSet      &fluid_owned = field.dof_handler->locally_owned_dofs();
     const FluidRowOwners row_owner(fluid_owned, comm);
     std::vector<Entry>   rows;
     {
@@ -139,7 +138,7 @@ namespace dlmfd
       rows.swap(merged);
     }
     const types::global_dof_index first_owned_row = fluid_owned.n_elements() > 0 ? fluid_owned.nth_index_in_set(0) : 0;
-    const double                 *inverse_mass    = field.inverse_lumped_mass->trilinos_vector()[0];
+    const double                 *inverse_mass    = inverse_lumped_mass.trilinos_vector()[0];
     for (auto &e : rows)
       e.value *= std::sqrt(inverse_mass[e.fluid_dof - first_owned_row]);
 

@@ -68,7 +68,7 @@ namespace dlmfd
     , comm(comm)
   {}
 
-  void SolidConduction::locate(const std::vector<Particle> &particles, const DoFHandler<2> &fluid_dofs,
+  void SolidConduction::locate(const std::vector<Particle<2>> &particles, const DoFHandler<2> &fluid_dofs,
                                const AffineConstraints<double> &fluid_constraints, const UniformCellLocator<2> &locator)
   {
     AssertThrow(fluid_dofs.get_fe().n_dofs_per_cell() == 4 && fluid_dofs.get_fe().n_components() == 1,

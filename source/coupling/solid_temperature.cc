@@ -42,7 +42,7 @@ namespace dlmfd
     }
   } // namespace
 
-  SolidTemperature::SolidTemperature(const std::vector<Particle> &particles, const Parameters &parameters,
+  SolidTemperature::SolidTemperature(const std::vector<Particle<2>> &particles, const Parameters &parameters,
                                      const double h, TemperatureDiscretisation<2> &fluid_temperature,
                                      const UniformCellLocator<2> &locator, MPI_Comm comm)
     : parameters(parameters)
@@ -213,10 +213,10 @@ namespace dlmfd
       }
   }
 
-  void SolidTemperature::move(const std::vector<Particle> &particles)
+  void SolidTemperature::move(const std::vector<Particle<2>> &particles)
   {
     disk.move(particles);
-    C = std::make_unique<CouplingOperator>(disk, *field.dof_handler, *field.constraints, locator, comm);
+    C = std::make_unique<CouplingOperator<2>>(disk, *field.dof_handler, *field.constraints, locator, comm);
     if (conduction)
       conduction->locate(particles, *field.dof_handler, *field.constraints, locator);
     if (parameters.particles.solid_scheme != ParticleParameters::SolidTemperatureScheme::coupled ||

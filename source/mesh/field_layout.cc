@@ -186,6 +186,25 @@ namespace dlmfd
   }
 
   template <int dim>
+  Tensor<1, dim> velocity_integral(const DoFHandler<dim> &dofs, const TrilinosWrappers::MPI::Vector &u)
+  {
+    const QGauss<dim>                quadrature(2);
+    FEValues<dim>                    fe_values(dofs.get_fe(), quadrature, update_values | update_JxW_values);
+    const FEValuesExtractors::Vector velocities(0);
+    std::vector<Tensor<1, dim>>      values(quadrature.size());
+    Tensor<1, dim>                   integral;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          fe_values[velocities].get_function_values(u, values);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            integral += values[q] * fe_values.JxW(q);
+        }
+    return Utilities::MPI::sum(integral, u.get_mpi_communicator());
+  }
+
+  template <int dim>
   double field_integral(const DoFHandler<dim> &dofs, const TrilinosWrappers::MPI::Vector &T)
   {
     const QGauss<dim>   quadrature(2);
@@ -243,6 +262,7 @@ namespace dlmfd
                                                                     const WallDofs &, unsigned int,                        \
                                                                     const TrilinosWrappers::MPI::Vector &);                \
   template double kinetic_energy(const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &);                          \
+  template Tensor<1, dim> velocity_integral(const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &);               \
   template double field_integral(const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &);                          \
   template double vertical_transport(const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &,                       \
                                      const DoFHandler<dim> &, const TrilinosWrappers::MPI::Vector &);

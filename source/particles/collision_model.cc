@@ -1,5 +1,6 @@
 #include <dlmfd/core/input_error.h>
 #include <dlmfd/particles/collision_model.h>
+#include <dlmfd/particles/overlap_check.h>
 #include <dlmfd/particles/soft_contact.h>
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -69,7 +70,7 @@ namespace dlmfd
 
   CollisionModel::~CollisionModel() = default;
 
-  void CollisionModel::check_particles(const std::vector<Particle> &particles) const
+  void CollisionModel::check_particles(const std::vector<Particle<2>> &particles) const
   {
     if (soft)
       soft->check_particles(particles);
@@ -177,7 +178,7 @@ namespace dlmfd
     return {0., 0.};
   }
 
-  std::vector<CollisionModel::Contact> CollisionModel::find_contacts(const std::vector<Particle> &particles)
+  std::vector<CollisionModel::Contact> CollisionModel::find_contacts(const std::vector<Particle<2>> &particles)
   {
     using Model = CollisionParameters::Model;
     double a_max = 0.;
@@ -202,7 +203,7 @@ namespace dlmfd
             const double gap = walls.distance(P.center, s) - P.radius;
             if (gap >= reach)
               continue;
-            contacts.push_back({p, numbers::invalid_unsigned_int, BoxWalls::normal(s),
+            contacts.push_back({p, numbers::invalid_unsigned_int, BoxWalls<2>::normal(s),
                                 std::max(gap, parameters.overlap_gap * P.radius), s});
           }
       }
@@ -210,7 +211,7 @@ namespace dlmfd
   }
 
   std::vector<CollisionModel::ContactTerms>
-  CollisionModel::contact_terms(const std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+  CollisionModel::contact_terms(const std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
                                 const double dt)
   {
     using Model        = CollisionParameters::Model;
@@ -272,7 +273,7 @@ namespace dlmfd
     return terms;
   }
 
-  void CollisionModel::evaluate(const std::vector<Particle> &particles)
+  void CollisionModel::evaluate(const std::vector<Particle<2>> &particles)
   {
     const unsigned int N = particles.size();
     force.assign(N, {{0., 0., 0.}});
@@ -304,7 +305,7 @@ namespace dlmfd
         }
   }
 
-  void CollisionModel::step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+  void CollisionModel::step(std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
                             const std::vector<double> &old_angular_velocity, const double dt)
   {
     const unsigned int N = particles.size();
@@ -339,7 +340,7 @@ namespace dlmfd
     for (unsigned int p = 0; p < N; ++p)
       {
         const auto  &P    = particles[p];
-        const double m[3] = {density_ratio * P.area(), density_ratio * P.area(), density_ratio * P.moment_of_inertia()};
+        const double m[3] = {density_ratio * P.volume(), density_ratio * P.volume(), density_ratio * P.moment_of_inertia()};
         const double V[3] = {P.velocity[0], P.velocity[1], P.angular_velocity};
         for (unsigned int k = 0; k < 3; ++k)
           {
@@ -369,7 +370,7 @@ namespace dlmfd
       }
   }
 
-  void CollisionModel::check_overlap(const std::vector<Particle> &particles, const double time, const bool forces_act)
+  void CollisionModel::check_overlap(const std::vector<Particle<2>> &particles, const double time, const bool forces_act)
   {
     const bool   acting = enabled() && forces_act;
     const double limit  = !acting ? 0. : soft ? parameters.contact_overlap_limit : parameters.overlap_limit;
@@ -377,40 +378,6 @@ namespace dlmfd
     const char *why = !acting    ? (enabled() ? "the collision forces act on free particles only" : "collision model = none") :
                       soft       ? "beyond the contact overlap limit: a shorter contact duration makes the contact stiffer" :
                                    "beyond the overlap limit: collision model = soft contact resolves such contacts";
-    neighbours.update(particles, 0.);
-    for (const auto &pair : neighbours.pairs())
-      {
-        const double a = std::min(particles[pair.p].radius, particles[pair.q].radius);
-        if (pair.gap < -limit * a)
-          {
-            char m[320];
-            std::snprintf(m, sizeof(m),
-                          "particles %u and %u overlap by %.3g radii at t = %.6g (centre distance %.6g, sum of "
-                          "radii %.6g; %s)",
-                          pair.p, pair.q, -pair.gap / a, time, pair.separation.norm(),
-                          particles[pair.p].radius + particles[pair.q].radius,
-                          why);
-            throw RunError(m);
-          }
-      }
-    for (unsigned int p = 0; p < particles.size(); ++p)
-      {
-        const auto &P = particles[p];
-        for (const unsigned int s : walls.sides)
-          {
-            const double distance = walls.distance(P.center, s);
-            if (distance - P.radius < -limit * P.radius)
-              {
-                char m[320];
-                std::snprintf(m, sizeof(m),
-                              "particle %u left the box: it overlaps the %s wall by %.3g radii at t = %.6g (centre "
-                              "(%.6g, %.6g), radius %.3g; %s)",
-                              p, side_name(s), (P.radius - distance) / P.radius, time, P.center[0], P.center[1],
-                              P.radius,
-                              why);
-                throw RunError(m);
-              }
-          }
-      }
+    check_overlaps(particles, neighbours, walls, limit, why, time);
   }
 } // namespace dlmfd

@@ -4,7 +4,7 @@
 
 namespace dlmfd
 {
-  CollocationElements::CollocationElements(const std::vector<Particle> &particles,
+  CollocationElements::CollocationElements(const std::vector<Particle<2>> &particles,
                                            const ParticleParameters &parameters, const double h)
     : n_boundary_points(parameters.collocation_boundary_points)
   {
@@ -39,12 +39,12 @@ namespace dlmfd
     make_points(particles);
   }
 
-  void CollocationElements::move(const std::vector<Particle> &particles)
+  void CollocationElements::move(const std::vector<Particle<2>> &particles)
   {
     coupling_points.follow(particles);
   }
 
-  void CollocationElements::make_points(const std::vector<Particle> &particles)
+  void CollocationElements::make_points(const std::vector<Particle<2>> &particles)
   {
     coupling_points.clear();
     const double N = n_boundary_points;

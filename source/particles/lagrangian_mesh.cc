@@ -6,6 +6,7 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/manifold_lib.h>
 
 #include <cmath>
@@ -14,9 +15,10 @@ namespace dlmfd
 {
   namespace
   {
-    /// A polygon of N segments inscribed in each particle's circle, N chosen
-    /// so that a segment is about element_size * h long (at least 8).
-    void make_surface_mesh(Triangulation<1, 2> &tria, const std::vector<Particle> &particles,
+    /// The surface of each particle's disk, a polygon of N segments
+    /// inscribed in the circle, N chosen so that a segment is about
+    /// element_size * h long (at least 8).
+    void make_surface_mesh(Triangulation<1, 2> &tria, const std::vector<Particle<2>> &particles,
                            const double element_size_h)
     {
       std::vector<Point<2>>    vertices;
@@ -43,59 +45,104 @@ namespace dlmfd
       tria.create_triangulation(vertices, cells, SubCellData());
     }
 
-    /// A 12-cell balanced ball per particle refined until its mean cell size
-    /// is nearest to element_size_h, flattened and merged into one mesh.
-    void make_disk_mesh(Triangulation<2, 2> &tria, const std::vector<Particle> &particles,
-                        const double element_size_h)
+    /// The mean cell size (measure / cells)^(1/dim) of @p tria of measure
+    /// @p measure refined until it is nearest (in ratio; a refinement halves
+    /// it) to @p size. A multiplier mesh coarser than the fluid mesh keeps
+    /// the Uzawa iteration well conditioned, one as fine as the fluid mesh
+    /// does not.
+    template <int dim, int spacedim>
+    void refine_to_size(Triangulation<dim, spacedim> &tria, const double measure, const double size)
     {
-      std::vector<Triangulation<2>> disks(particles.size());
-      std::vector<const Triangulation<2> *> pointers;
+      auto mean_size = [&]() {
+        const double m = measure / tria.n_active_cells();
+        return dim == 2 ? std::sqrt(m) : std::cbrt(m);
+      };
+      while (mean_size() > std::sqrt(2.) * size && tria.n_levels() < 12)
+        tria.refine_global(1);
+    }
+
+    /// The surface of each particle's sphere: the six-cell hyper_sphere,
+    /// refined until its mean cell size is nearest to element_size_h.
+    void make_surface_mesh(Triangulation<2, 3> &tria, const std::vector<Particle<3>> &particles,
+                           const double element_size_h)
+    {
+      std::vector<Triangulation<2, 3>>          spheres(particles.size());
+      std::vector<const Triangulation<2, 3> *> pointers;
       for (unsigned int p = 0; p < particles.size(); ++p)
         {
-          Triangulation<2> ball;
-          GridGenerator::hyper_ball_balanced(ball, particles[p].center, particles[p].radius);
-          // refine to the mean cell size sqrt(area / cells) nearest to
-          // element_size_h (in ratio; a refinement halves it): a multiplier
-          // mesh coarser than the fluid mesh keeps the Uzawa iteration well
-          // conditioned, one as fine as the fluid mesh does not
-          const double area = M_PI * particles[p].radius * particles[p].radius;
-          while (std::sqrt(area / ball.n_active_cells()) > std::sqrt(2.) * element_size_h && ball.n_levels() < 12)
-            ball.refine_global(1);
-          GridGenerator::flatten_triangulation(ball, disks[p]);
-          for (const auto &cell : disks[p].active_cell_iterators())
+          Triangulation<2, 3> sphere;
+          GridGenerator::hyper_sphere(sphere, Point<3>(), particles[p].radius);
+          refine_to_size(sphere, particles[p].surface(), element_size_h);
+          // placed at the centre in the particle's orientation
+          GridGenerator::flatten_triangulation(sphere, spheres[p]);
+          GridTools::transform([&](const Point<3> &x) { return particles[p].from_particle_frame(x); }, spheres[p]);
+          for (const auto &cell : spheres[p].active_cell_iterators())
             cell->set_material_id(p);
-          pointers.push_back(&disks[p]);
+          pointers.push_back(&spheres[p]);
         }
       if (pointers.size() == 1)
-        tria.copy_triangulation(disks[0]);
+        tria.copy_triangulation(spheres[0]);
+      else
+        GridGenerator::merge_triangulations(pointers, tria, 1e-12, /*copy_manifold_ids=*/false);
+    }
+
+    /// A balanced ball per particle (12 cells in 2D, 32 in 3D) refined until
+    /// its mean cell size is nearest to element_size_h, flattened and merged
+    /// into one mesh.
+    template <int dim>
+    void make_ball_mesh(Triangulation<dim, dim> &tria, const std::vector<Particle<dim>> &particles,
+                        const double element_size_h)
+    {
+      std::vector<Triangulation<dim>>          balls(particles.size());
+      std::vector<const Triangulation<dim> *> pointers;
+      for (unsigned int p = 0; p < particles.size(); ++p)
+        {
+          Triangulation<dim> ball;
+          GridGenerator::hyper_ball_balanced(ball, particles[p].center, particles[p].radius);
+          refine_to_size(ball, particles[p].volume(), element_size_h);
+          GridGenerator::flatten_triangulation(ball, balls[p]);
+          if constexpr (dim == 3)
+            // in the particle's orientation (the 2D disk is placed at angle 0:
+            // its vertices' offsets are read in the particle frame)
+            GridTools::transform(
+              [&](const Point<3> &x) { return particles[p].from_particle_frame(x - particles[p].center); }, balls[p]);
+          for (const auto &cell : balls[p].active_cell_iterators())
+            cell->set_material_id(p);
+          pointers.push_back(&balls[p]);
+        }
+      if (pointers.size() == 1)
+        tria.copy_triangulation(balls[0]);
       else
         GridGenerator::merge_triangulations(pointers, tria, 1e-12, /*copy_manifold_ids=*/false);
     }
   } // namespace
 
   template <int dim, int spacedim>
-  LagrangianMesh<dim, spacedim>::LagrangianMesh(const std::vector<Particle> &particles,
+  LagrangianMesh<dim, spacedim>::LagrangianMesh(const std::vector<Particle<spacedim>> &particles,
                                                 const ParticleParameters    &parameters, const double h,
                                                 const unsigned int n_components, const Geometry geometry,
                                                 const unsigned int degree)
     : geometry(geometry)
     , n_particle(particles.size())
   {
-    if constexpr (dim == 1)
+    if constexpr (dim == spacedim - 1)
       make_surface_mesh(tria, particles, parameters.surface_element_size * h);
     else
-      make_disk_mesh(tria, particles, parameters.disk_element_size * h);
+      make_ball_mesh(tria, particles, parameters.disk_element_size * h);
     if (geometry == Geometry::curved)
       {
-        // the particle surface: manifold id p on the surface cells (dim = 1) or
-        // on the boundary edges of the disk cells (dim = 2) of particle p
+        // the particle surface: manifold id p on the surface cells or on the
+        // boundary faces of the ball cells of particle p (with their edges in
+        // 3D: the MappingQ(2) places a face's edge points by the edges' own
+        // manifold; the cells' interior points it interpolates from their
+        // perimeter)
         for (const auto &cell : tria.active_cell_iterators())
-          if constexpr (dim == 1)
-            cell->set_manifold_id(cell->material_id());
+          if constexpr (dim == spacedim - 1)
+            cell->set_all_manifold_ids(cell->material_id());
           else
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary())
-                cell->face(f)->set_manifold_id(cell->material_id());
+                cell->face(f)->set_all_manifold_ids(cell->material_id());
         attach_surface_manifolds(particles);
         cell_mapping = std::make_unique<MappingQ<dim, spacedim>>(2);
       }
@@ -138,7 +185,7 @@ namespace dlmfd
   }
 
   template <int dim, int spacedim>
-  void LagrangianMesh<dim, spacedim>::move(const std::vector<Particle> &particles)
+  void LagrangianMesh<dim, spacedim>::move(const std::vector<Particle<spacedim>> &particles)
   {
     // the vertices (for the solid temperature and the output) ...
     std::vector<bool> moved(tria.n_vertices(), false);
@@ -158,14 +205,14 @@ namespace dlmfd
   }
 
   template <int dim, int spacedim>
-  void LagrangianMesh<dim, spacedim>::attach_surface_manifolds(const std::vector<Particle> &particles)
+  void LagrangianMesh<dim, spacedim>::attach_surface_manifolds(const std::vector<Particle<spacedim>> &particles)
   {
     for (unsigned int p = 0; p < particles.size(); ++p)
       tria.set_manifold(p, SphericalManifold<dim, spacedim>(particles[p].center));
   }
 
   template <int dim, int spacedim>
-  void LagrangianMesh<dim, spacedim>::make_points(const std::vector<Particle> &particles)
+  void LagrangianMesh<dim, spacedim>::make_points(const std::vector<Particle<spacedim>> &particles)
   {
     coupling_points.clear();
     FEValues<dim, spacedim>   values(*cell_mapping, *finite_element, rule,
@@ -189,4 +236,6 @@ namespace dlmfd
 
   template class LagrangianMesh<1, 2>;
   template class LagrangianMesh<2, 2>;
+  template class LagrangianMesh<2, 3>;
+  template class LagrangianMesh<3, 3>;
 } // namespace dlmfd

@@ -2,7 +2,8 @@
 
 namespace dlmfd
 {
-  void CouplingPoints::clear()
+  template <int dim>
+  void CouplingPoints<dim>::clear()
   {
     location.clear();
     weight.clear();
@@ -12,7 +13,8 @@ namespace dlmfd
     offset.clear();
   }
 
-  void CouplingPoints::add_point(const Point<2> &x, const double w, const unsigned int particle_index)
+  template <int dim>
+  void CouplingPoints<dim>::add_point(const Point<dim> &x, const double w, const unsigned int particle_index)
   {
     first_shape.push_back(shapes.size());
     location.push_back(x);
@@ -20,12 +22,14 @@ namespace dlmfd
     particle.push_back(particle_index);
   }
 
-  void CouplingPoints::add_shape(const types::global_dof_index dof, const unsigned int component, const double value)
+  template <int dim>
+  void CouplingPoints<dim>::add_shape(const types::global_dof_index dof, const unsigned int component, const double value)
   {
     shapes.push_back({dof, component, value});
   }
 
-  void CouplingPoints::close(const std::vector<Particle> &particles)
+  template <int dim>
+  void CouplingPoints<dim>::close(const std::vector<Particle<dim>> &particles)
   {
     first_shape.push_back(shapes.size());
     offset.resize(size());
@@ -33,9 +37,12 @@ namespace dlmfd
       offset[q] = particles[particle[q]].to_particle_frame(location[q]);
   }
 
-  void CouplingPoints::follow(const std::vector<Particle> &particles)
+  template <int dim>
+  void CouplingPoints<dim>::follow(const std::vector<Particle<dim>> &particles)
   {
     for (unsigned int q = 0; q < size(); ++q)
       location[q] = particles[particle[q]].from_particle_frame(offset[q]);
   }
+  template struct CouplingPoints<2>;
+  template struct CouplingPoints<3>;
 } // namespace dlmfd

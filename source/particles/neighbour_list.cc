@@ -2,38 +2,51 @@
 
 namespace dlmfd
 {
-  CellBins::CellBins(const GeometryParameters &geometry, const double width)
-    : periodic_x(geometry.periodic_in_x)
-    , periodic_y(geometry.periodic_in_y)
-    , length(geometry.length)
-    , height(geometry.height)
-    , nx(std::max(1, static_cast<int>(std::floor(geometry.length / width))))
-    , ny(std::max(1, static_cast<int>(std::floor(geometry.height / width))))
-    , bins(nx * ny)
-  {}
-
-  std::pair<int, int> CellBins::bin(const Point<2> &x_in) const
+  template <int dim>
+  CellBins<dim>::CellBins(const GeometryParameters &geometry, const double width)
   {
-    double x = x_in[0], y = x_in[1];
-    if (periodic_x)
-      x -= length * std::floor(x / length);
-    if (periodic_y)
-      y -= height * std::floor(y / height);
-    return {std::clamp(static_cast<int>(std::floor(x / (length / nx))), 0, nx - 1),
-            std::clamp(static_cast<int>(std::floor(y / (height / ny))), 0, ny - 1)};
+    int n_bins = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        periodic[d] = geometry.periodic(d);
+        extent[d]   = geometry.extent(d);
+        n[d]        = std::max(1, static_cast<int>(std::floor(extent[d] / width)));
+        n_bins *= n[d];
+      }
+    bins.resize(n_bins);
   }
 
-  void CellBins::insert(const unsigned int index, const Point<2> &x)
+  template <int dim>
+  std::array<int, dim> CellBins<dim>::bin(const Point<dim> &x_in) const
   {
-    const auto [I, J] = bin(x);
-    bins[I + nx * J].push_back(index);
+    std::array<int, dim> I;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        double x = x_in[d];
+        if (periodic[d])
+          x -= extent[d] * std::floor(x / extent[d]);
+        I[d] = std::clamp(static_cast<int>(std::floor(x / (extent[d] / n[d]))), 0, n[d] - 1);
+      }
+    return I;
   }
 
-  NeighbourList::NeighbourList(const GeometryParameters &geometry)
+  template <int dim>
+  void CellBins<dim>::insert(const unsigned int index, const Point<dim> &x)
+  {
+    const std::array<int, dim> I = bin(x);
+    int                        k = 0;
+    for (int d = dim - 1; d >= 0; --d)
+      k = k * n[d] + I[d];
+    bins[k].push_back(index);
+  }
+
+  template <int dim>
+  NeighbourList<dim>::NeighbourList(const GeometryParameters &geometry)
     : geometry(geometry)
   {}
 
-  void NeighbourList::update(const std::vector<Particle> &particles, const double reach)
+  template <int dim>
+  void NeighbourList<dim>::update(const std::vector<Particle<dim>> &particles, const double reach)
   {
     found.clear();
     const unsigned int n = particles.size();
@@ -43,19 +56,24 @@ namespace dlmfd
     for (const auto &P : particles)
       a_max = std::max(a_max, P.radius);
     // bins at least as wide as the largest centre distance of a pair within reach
-    CellBins bins(geometry, 2 * a_max + std::max(reach, 0.));
+    CellBins<dim> bins(geometry, 2 * a_max + std::max(reach, 0.));
     for (unsigned int p = 0; p < n; ++p)
       bins.insert(p, particles[p].center);
     for (unsigned int p = 0; p < n; ++p)
       bins.for_each_near(particles[p].center, [&](const unsigned int q) {
         if (q <= p)
           return;
-        const Tensor<1, 2> d   = geometry.separation(particles[p].center, particles[q].center);
-        const double       gap = d.norm() - particles[p].radius - particles[q].radius;
+        const Tensor<1, dim> d   = geometry.separation(particles[p].center, particles[q].center);
+        const double         gap = d.norm() - particles[p].radius - particles[q].radius;
         if (gap < reach)
           found.push_back({p, q, d, gap});
       });
     std::sort(found.begin(), found.end(),
               [](const Pair &a, const Pair &b) { return a.p < b.p || (a.p == b.p && a.q < b.q); });
   }
+
+  template class CellBins<2>;
+  template class CellBins<3>;
+  template class NeighbourList<2>;
+  template class NeighbourList<3>;
 } // namespace dlmfd

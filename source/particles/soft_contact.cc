@@ -18,14 +18,6 @@
 
 namespace dlmfd
 {
-  namespace
-  {
-    /// omega x r in 2D (omega along e_z).
-    Tensor<1, 2> spin(const double omega, const Tensor<1, 2> &r) { return Tensor<1, 2>({-omega * r[1], omega * r[0]}); }
-    /// The z component of r x F.
-    double moment(const Tensor<1, 2> &r, const Tensor<1, 2> &F) { return r[0] * F[1] - r[1] * F[0]; }
-  } // namespace
-
   SoftContact::SoftContact(const Parameters &p, const double h, const MPI_Comm comm)
     : parameters(p.particles.collisions)
     , comm(comm)
@@ -52,7 +44,7 @@ namespace dlmfd
   {
     if (c.key.second >= wall_key)
       {
-        const Tensor<1, 2> n = BoxWalls::normal(c.key.second - wall_key);
+        const Tensor<1, 2> n = BoxWalls<2>::normal(c.key.second - wall_key);
         return {n, c.separation * n + shift_q * n - a_q, std::numeric_limits<double>::infinity(), a_q};
       }
     const Tensor<1, 2> s       = c.separation + shift_q - shift_p;
@@ -65,13 +57,13 @@ namespace dlmfd
                                                             const Tensor<1, 2> &U_p, const double omega_p,
                                                             const Tensor<1, 2> &U_q, const double omega_q)
   {
-    const Tensor<1, 2> v_p = wall ? U_p : U_p + spin(omega_p, g.l_p * g.n);
-    const Tensor<1, 2> v   = U_q + spin(omega_q, -g.l_q * g.n) - v_p;
+    const Tensor<1, 2> v_p = wall ? U_p : U_p + cross(omega_p, g.l_p * g.n);
+    const Tensor<1, 2> v   = U_q + cross(omega_q, -g.l_q * g.n) - v_p;
     const double       v_n = v * g.n;
     return {-v_n, (v - v_n * g.n).norm()};
   }
 
-  std::vector<SoftContact::Candidate> SoftContact::candidates(const std::vector<Particle> &particles,
+  std::vector<SoftContact::Candidate> SoftContact::candidates(const std::vector<Particle<2>> &particles,
                                                               const double reach)
   {
     std::vector<Candidate> found;
@@ -83,12 +75,12 @@ namespace dlmfd
         {
           const double d = walls.distance(particles[p].center, s);
           if (d - particles[p].radius < reach)
-            found.push_back({{p, wall_key + s}, d * BoxWalls::normal(s)});
+            found.push_back({{p, wall_key + s}, d * BoxWalls<2>::normal(s)});
         }
     return found;
   }
 
-  void SoftContact::step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+  void SoftContact::step(std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
                          const std::vector<double> &old_angular_velocity, const double dt,
                          std::vector<std::array<double, 3>> &force)
   {
@@ -145,7 +137,7 @@ namespace dlmfd
       {
         auto              &P = particles[r.particle];
         const auto        &F = in_fluid_step[r.particle];
-        const double       M = density_ratio * P.area(), I = density_ratio * P.moment_of_inertia();
+        const double       M = density_ratio * P.volume(), I = density_ratio * P.moment_of_inertia();
         const Tensor<1, 2> U({r.U[0], r.U[1]});
         force[r.particle] = {{F[0] + M * (U[0] - P.velocity[0]) / dt, F[1] + M * (U[1] - P.velocity[1]) / dt,
                               F[2] + I * (r.omega - P.angular_velocity) / dt}};
@@ -222,7 +214,7 @@ namespace dlmfd
     return all;
   }
 
-  unsigned int SoftContact::integrate(const std::vector<Particle> &particles, const std::vector<Candidate> &all_found,
+  unsigned int SoftContact::integrate(const std::vector<Particle<2>> &particles, const std::vector<Candidate> &all_found,
                                       const Cluster &cluster, const std::vector<Tensor<1, 2>> &old_velocity,
                                       const std::vector<double>                &old_angular_velocity,
                                       const std::vector<std::array<double, 3>> &in_fluid_step, const double dt,
@@ -250,7 +242,7 @@ namespace dlmfd
       {
         const auto &P = particles[global[b]];
         const auto &F = in_fluid_step[global[b]];
-        body[b]       = {density_ratio * P.area(), density_ratio * P.moment_of_inertia(), P.radius,
+        body[b]       = {density_ratio * P.volume(), density_ratio * P.moment_of_inertia(), P.radius,
                          old_velocity[global[b]], old_angular_velocity[global[b]]};
         a_h[b]        = (P.velocity - body[b].U) / dt - Tensor<1, 2>({F[0], F[1]}) / body[b].mass;
         alpha_h[b]    = (P.angular_velocity - body[b].omega) / dt - F[2] / body[b].inertia;
@@ -353,8 +345,8 @@ namespace dlmfd
             if (gap < 0.)
               {
                 ++acting;
-                const Tensor<1, 2> v_q = Q.U + spin(Q.omega, -l_q * n);
-                const Tensor<1, 2> v_p = wall ? V_wall : body[p].U + spin(body[p].omega, l_p * n);
+                const Tensor<1, 2> v_q = Q.U + cross(Q.omega, -l_q * n);
+                const Tensor<1, 2> v_p = wall ? V_wall : body[p].U + cross(body[p].omega, l_p * n);
                 const double m_n = wall ? Q.mass : 1. / (1. / body[p].mass + 1. / Q.mass);
                 const double m_t = wall ? 1. / (1. / Q.mass + l_q * l_q / Q.inertia) :
                                           1. / (1. / body[p].mass + l_p * l_p / body[p].inertia + 1. / Q.mass +
@@ -418,9 +410,9 @@ namespace dlmfd
           }
         for (const auto &t : arms) // the second half of the springs' stretch; the contact force of the sub-step
           {
-            const Tensor<1, 2> v = body[t.q].U + spin(body[t.q].omega, -t.l_q * t.n) -
+            const Tensor<1, 2> v = body[t.q].U + cross(body[t.q].omega, -t.l_q * t.n) -
                                    (t.wall ? walls.velocity[t.key.second - wall_key] :
-                                             body[t.p].U + spin(body[t.p].omega, t.l_p * t.n));
+                                             body[t.p].U + cross(body[t.p].omega, t.l_p * t.n));
             state[t.key] += 0.5 * dt_s * (v - (v * t.n) * t.n);
             const Tensor<1, 2> F = t.F_explicit - 0.5 * t.eta * (v * t.n) * t.n; // the dashpot's implicit half
             const double       w = dt_s / dt;
@@ -446,14 +438,14 @@ namespace dlmfd
     return cluster_acting;
   }
 
-  void SoftContact::check_particles(const std::vector<Particle> &particles) const
+  void SoftContact::check_particles(const std::vector<Particle<2>> &particles) const
   {
     // a pair's calibration radius lies between its two radii, so each radius alone decides
     for (const auto &P : particles)
       lubrication.check_radius(P.radius);
   }
 
-  void SoftContact::evaluate(const std::vector<Particle> &particles, std::vector<std::array<double, 3>> &force)
+  void SoftContact::evaluate(const std::vector<Particle<2>> &particles, std::vector<std::array<double, 3>> &force)
   {
     const unsigned int N = particles.size();
     force.assign(N, {{0., 0., 0.}});
@@ -465,7 +457,7 @@ namespace dlmfd
       {
         const bool         wall = c.key.second >= wall_key;
         const unsigned int p = c.key.first, q = wall ? p : c.key.second;
-        const Particle    &Q = particles[q];
+        const Particle<2> &Q = particles[q];
         const auto [n, gap, l_p, l_q] = geometry(c, Tensor<1, 2>(), Tensor<1, 2>(), particles[p].radius, Q.radius);
         const Tensor<1, 2> V_wall = wall ? walls.velocity[c.key.second - wall_key] : Tensor<1, 2>();
         const auto motion       = relative_motion({n, gap, l_p, l_q}, wall, wall ? V_wall : particles[p].velocity,
@@ -486,8 +478,8 @@ namespace dlmfd
             F[i] -= R(i, j) * V[j];
         if (gap < 0.) // the normal contact (no tangential memory for a given motion)
           {
-            const double m_n = wall ? density_ratio * Q.area() :
-                                      1. / (1. / (density_ratio * particles[p].area()) + 1. / (density_ratio * Q.area()));
+            const double m_n = wall ? density_ratio * Q.volume() :
+                                      1. / (1. / (density_ratio * particles[p].volume()) + 1. / (density_ratio * Q.volume()));
             const Tensor<1, 2> v = wall ? Q.velocity - V_wall : Q.velocity - particles[p].velocity;
             const double       F_n = law.normal_stiffness(m_n) * -gap - law.normal_damping(m_n) * (v * n);
             const unsigned int first = wall ? 0 : 3;

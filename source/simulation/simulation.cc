@@ -86,16 +86,10 @@ namespace dlmfd
     temperature_solver->set_initial_conditions(*T0);
     if (!parameters.particles.particles.empty())
       {
-        // the particles are 2D so far (Parameters::check stops a 3D case with particles)
-        if constexpr (dim == 2)
-          {
-            TimerOutput::Scope t(timers, "setup: Lagrangian meshes, point location, coupling");
-            coupling = std::make_unique<ParticleCoupling>(parameters, fluid_mesh, *flow_solver, *temperature_solver);
-            force_u  = flow_solver->make_force_vector();
-            force_T  = temperature_solver->make_force_vector();
-          }
-        else
-          AssertThrow(false, ExcMessage("particles are 2D"));
+        TimerOutput::Scope t(timers, "setup: Lagrangian meshes, point location, coupling");
+        coupling = std::make_unique<ParticleCoupling<dim>>(parameters, fluid_mesh, *flow_solver, *temperature_solver);
+        force_u  = flow_solver->make_force_vector();
+        force_T  = temperature_solver->make_force_vector();
       }
     is_set_up = true;
   }
@@ -120,6 +114,9 @@ namespace dlmfd
     if (dim == 3)
       for (const char *c : {"Nu_front", "Nu_back"})
         columns.push_back(c);
+    if (fully_periodic())
+      for (unsigned int d = 0; d < dim; ++d)
+        columns.push_back(std::string("mean_u") + "xyz"[d]);
     columns.push_back("steady_residual");
     if (parameters.exact.enabled)
       {
@@ -166,6 +163,19 @@ namespace dlmfd
       {
         row["Nu_front"] = nusselt[4];
         row["Nu_back"]  = nusselt[5];
+      }
+    if (fully_periodic())
+      {
+        // the mean velocity over the box: the superficial velocity of a
+        // periodic array (fictitious fluid inside the particles included,
+        // where it moves with them)
+        double box = 1.;
+        for (unsigned int d = 0; d < dim; ++d)
+          box *= fluid_mesh.extent_along(d);
+        const Tensor<1, dim> mean =
+          velocity_integral(flow_solver->velocity_dof_handler(), flow_solver->velocity()) / box;
+        for (unsigned int d = 0; d < dim; ++d)
+          row[std::string("mean_u") + "xyz"[d]] = mean[d];
       }
     if (parameters.exact.enabled)
       {
@@ -265,6 +275,15 @@ namespace dlmfd
   }
 
   template <int dim>
+  bool Simulation<dim>::fully_periodic() const
+  {
+    for (unsigned int d = 0; d < dim; ++d)
+      if (!parameters.geometry.periodic(d))
+        return false;
+    return true;
+  }
+
+  template <int dim>
   bool Simulation<dim>::plate_system() const
   {
     // heated through the top plate Gamma_2, the bottom plate at y = 0 (Fig. 12)
@@ -354,7 +373,7 @@ namespace dlmfd
       {
         const auto *disk = coupling->disk_mesh();
         pcout << "dlmfd: " << coupling->particles().size() << " particle(s): rigidity multiplier on "
-              << (disk ? std::to_string(disk->triangulation().n_active_cells()) + " disk cells" :
+              << (disk ? std::to_string(disk->triangulation().n_active_cells()) + (dim == 2 ? " disk cells" : " ball cells") :
                          std::to_string(coupling->rigidity().coupling().n_dofs() / 2) + " collocation elements")
               << " (" << coupling->rigidity().coupling().n_dofs() << " DoFs, "
               << coupling->rigidity().coupling().n_points() << " points)";
@@ -373,10 +392,31 @@ namespace dlmfd
 
   namespace
   {
-    const std::vector<std::string> particle_columns = {
-      "time",  "step", "particle",    "x",    "y",       "orientation", "radius",   "ux",       "uy",
-      "omega", "Fx",   "Fy",          "torque", "temperature", "heat",  "Nu_mean",  "uzawa_it", "shifted",
-      "Fx_contact", "Fy_contact", "torque_contact", "Fx_applied", "Fy_applied"};
+    /// The columns of particles.csv: 2D (as the paper's cases have always
+    /// written them) and 3D, each vector and rotation by component.
+    std::vector<std::string> particle_columns(const int dim)
+    {
+      if (dim == 2)
+        return {"time",  "step", "particle", "x",      "y",           "orientation", "radius",  "ux",
+                "uy",    "omega", "Fx",      "Fy",     "torque",      "temperature", "heat",    "Nu_mean",
+                "uzawa_it", "shifted", "Fx_contact", "Fy_contact", "torque_contact", "Fx_applied", "Fy_applied"};
+      return {"time",     "step",     "particle", "x",        "y",          "z",          "q_w",         "q_x",
+              "q_y",      "q_z",      "radius",   "ux",       "uy",         "uz",         "omega_x",     "omega_y",
+              "omega_z",  "Fx",       "Fy",       "Fz",       "torque_x",   "torque_y",   "torque_z",    "temperature",
+              "heat",     "Nu_mean",  "uzawa_it", "shifted",  "Fx_contact", "Fy_contact", "Fz_contact",
+              "torque_contact_x", "torque_contact_y", "torque_contact_z", "Fx_applied", "Fy_applied", "Fz_applied"};
+    }
+
+    /// The columns name_x, name_y (, name_z) of a vector (prefix + x, y, z
+    /// for the forces: Fx, Fy, Fz).
+    template <int dim>
+    void add_vector(CsvRow &row, const std::string &name, const Tensor<1, dim> &v, const bool prefix_style = false,
+                    const std::string &suffix = "")
+    {
+      static const char *axis[3] = {"x", "y", "z"};
+      for (unsigned int d = 0; d < dim; ++d)
+        row[prefix_style ? name + axis[d] + suffix : name + "_" + axis[d] + suffix] = v[d];
+    }
   } // namespace
 
   template <int dim>
@@ -389,14 +429,14 @@ namespace dlmfd
       {
         statistics = std::make_unique<CsvTable>(stats, statistics_columns(), comm, resumed_from.step);
         if (coupling)
-          particle_table = std::make_unique<CsvTable>(parts, particle_columns, comm, resumed_from.step);
+          particle_table = std::make_unique<CsvTable>(parts, particle_columns(dim), comm, resumed_from.step);
         if (out.write_vtu && !field_output)
           field_output = std::make_unique<FieldOutput<dim>>(out.directory, "fluid", comm);
         return;
       }
     statistics = std::make_unique<CsvTable>(stats, statistics_columns(), comm);
     if (coupling)
-      particle_table = std::make_unique<CsvTable>(parts, particle_columns, comm);
+      particle_table = std::make_unique<CsvTable>(parts, particle_columns(dim), comm);
     if (out.write_vtu)
       {
         field_output = std::make_unique<FieldOutput<dim>>(out.directory, "fluid", comm);
@@ -447,12 +487,11 @@ namespace dlmfd
         }
       flow_solver->solve_step(temperature_solver->levels(), time, coupling ? &force_u : nullptr);
     }
-    if constexpr (dim == 2) // the particles are 2D so far
-      if (coupling)
-        {
-          TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
-          coupling->enforce_rigidity(step, parameters.time.time_step, time, temperature_solver->levels());
-        }
+    if (coupling)
+      {
+        TimerOutput::Scope t(timers, "rigidity multiplier (51), (53)");
+        coupling->enforce_rigidity(step, parameters.time.time_step, time, temperature_solver->levels());
+      }
   }
 
   template <int dim>
@@ -686,31 +725,55 @@ namespace dlmfd
     const auto d = coupling->diagnostics();
     for (unsigned int p = 0; p < d.size(); ++p)
       {
-        const auto        &P       = coupling->particles()[p];
-        const Tensor<1, 2> applied = coupling->applied_force(step, p);
-        particle_table->add_row({{"time", time},
-                                 {"step", static_cast<double>(step)},
-                                 {"particle", static_cast<double>(p)},
-                                 {"x", P.center[0]},
-                                 {"y", P.center[1]},
-                                 {"orientation", P.orientation},
-                                 {"radius", P.radius},
-                                 {"ux", P.velocity[0]},
-                                 {"uy", P.velocity[1]},
-                                 {"omega", P.angular_velocity},
-                                 {"Fx", d[p].force[0]},
-                                 {"Fy", d[p].force[1]},
-                                 {"torque", d[p].torque},
-                                 {"temperature", d[p].temperature},
-                                 {"heat", d[p].heat},
-                                 {"Nu_mean", d[p].heat / (2 * M_PI * P.radius)},
-                                 {"uzawa_it", static_cast<double>(coupling->rigidity().last().iterations)},
-                                 {"shifted", coupling->shifted_distance()},
-                                 {"Fx_contact", d[p].contact_force[0]},
-                                 {"Fy_contact", d[p].contact_force[1]},
-                                 {"torque_contact", d[p].contact_torque},
-                                 {"Fx_applied", applied[0]},
-                                 {"Fy_applied", applied[1]}});
+        const auto          &P       = coupling->particles()[p];
+        const Tensor<1, dim> applied = coupling->applied_force(step, p);
+        if constexpr (dim == 2)
+          particle_table->add_row({{"time", time},
+                                   {"step", static_cast<double>(step)},
+                                   {"particle", static_cast<double>(p)},
+                                   {"x", P.center[0]},
+                                   {"y", P.center[1]},
+                                   {"orientation", P.orientation},
+                                   {"radius", P.radius},
+                                   {"ux", P.velocity[0]},
+                                   {"uy", P.velocity[1]},
+                                   {"omega", P.angular_velocity},
+                                   {"Fx", d[p].force[0]},
+                                   {"Fy", d[p].force[1]},
+                                   {"torque", d[p].torque},
+                                   {"temperature", d[p].temperature},
+                                   {"heat", d[p].heat},
+                                   {"Nu_mean", d[p].heat / (2 * M_PI * P.radius)},
+                                   {"uzawa_it", static_cast<double>(coupling->rigidity().last().iterations)},
+                                   {"shifted", coupling->shifted_distance()},
+                                   {"Fx_contact", d[p].contact_force[0]},
+                                   {"Fy_contact", d[p].contact_force[1]},
+                                   {"torque_contact", d[p].contact_torque},
+                                   {"Fx_applied", applied[0]},
+                                   {"Fy_applied", applied[1]}});
+        else
+          {
+            CsvRow row = {{"time", time}, {"step", static_cast<double>(step)}, {"particle", static_cast<double>(p)}};
+            add_vector<3>(row, "", P.center, true);
+            row.insert({{"q_w", P.orientation.w},
+                                   {"q_x", P.orientation.v[0]},
+                                   {"q_y", P.orientation.v[1]},
+                                   {"q_z", P.orientation.v[2]},
+                                   {"radius", P.radius}});
+            add_vector<3>(row, "u", P.velocity, true);
+            add_vector<3>(row, "omega", P.angular_velocity);
+            add_vector<3>(row, "F", d[p].force, true);
+            add_vector<3>(row, "torque", d[p].torque);
+            row.insert({{"temperature", d[p].temperature},
+                                   {"heat", d[p].heat},
+                                   {"Nu_mean", d[p].heat / P.surface()},
+                                   {"uzawa_it", static_cast<double>(coupling->rigidity().last().iterations)},
+                                   {"shifted", coupling->shifted_distance()}});
+            add_vector<3>(row, "F", d[p].contact_force, true, "_contact");
+            add_vector<3>(row, "torque_contact", d[p].contact_torque);
+            add_vector<3>(row, "F", applied, true, "_applied");
+            particle_table->add_row(row);
+          }
       }
   }
 

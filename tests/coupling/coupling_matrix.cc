@@ -53,7 +53,7 @@ namespace
              MPI_Comm comm)
   {
     const double             discrete = discrete_measure(lag);
-    CouplingOperator         C(lag, fluid, constraints, locator, comm);
+    CouplingOperator<2>      C(lag, fluid, constraints, locator, comm);
     const unsigned int       n_components = lag.fe().n_components();
     const double             sum          = C.sum_of_entries() / n_components;
     out << what << ": " << C.n_points() << " points, sum C_ij / components = discrete measure to 1e-12: "
@@ -106,7 +106,7 @@ int main(int argc, char **argv)
       flow.setup();
       temperature.setup();
       UniformCellLocator<2>       locator(mesh);
-      const std::vector<Particle> particles = {Particle(p.particles.particles[0])};
+      const std::vector<Particle<2>> particles = {Particle<2>(p.particles.particles[0])};
       const double                a = particles[0].radius, h = mesh.cell_size();
 
       out << "multiplier quadrature = " << rule << std::endl;

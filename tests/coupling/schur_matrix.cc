@@ -45,7 +45,7 @@ int main(int argc, char **argv)
       auto         temperature = make_temperature_discretisation(mesh, p);
       flow->setup();
       temperature->setup();
-      ParticleCoupling coupling(p, mesh, *flow, *temperature);
+      ParticleCoupling<2> coupling(p, mesh, *flow, *temperature);
 
       const auto        &constraint = coupling.rigidity();
       const auto        &C          = constraint.coupling();

@@ -238,14 +238,14 @@ namespace
     {
       UniformCellLocator<2>       locator(mesh);
       ParticleDescription         d;
-      d.center                              = Point<2>(0.43 * p.geometry.length, 0.52 * p.geometry.height);
+      d.center                              = Point<3>(0.43 * p.geometry.length, 0.52 * p.geometry.height, 0.);
       d.radius                              = 0.2;
-      const std::vector<Particle> particles = {Particle(d)};
+      const std::vector<Particle<2>> particles = {Particle<2>(d)};
       LagrangianMesh<2, 2>        disk(particles, p.particles, h, 2);
       const auto                  fe_field = fe_flow.multiplier_field();
       const auto                  fd_field = fd_flow.multiplier_field();
-      CouplingOperator C_fe(disk, *fe_field.dof_handler, *fe_field.constraints, locator, comm);
-      CouplingOperator C_fd(disk, *fd_field.dof_handler, *fd_field.constraints, locator, comm);
+      CouplingOperator<2> C_fe(disk, *fe_field.dof_handler, *fe_field.constraints, locator, comm);
+      CouplingOperator<2> C_fd(disk, *fd_field.dof_handler, *fd_field.constraints, locator, comm);
       double           dev = C_fe.plain_entries().size() == C_fd.plain_entries().size() ? 0. : 1.;
       for (unsigned int e = 0; dev == 0. && e < C_fe.plain_entries().size(); ++e)
         {

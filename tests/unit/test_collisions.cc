@@ -170,7 +170,7 @@ TEST(CollisionStep, ConservesMomentumAcrossThePeriodicBoundaryAndSlowsTheApproac
   // two particles closing across x = 0 = L at the gap 0.015 < h, plus a third far away; no wall within reach
   const Parameters      p = periodic_box(8., 4.);
   CollisionModel        model(p, 1. / 16);
-  std::vector<Particle> particles = {particle(0.49, 2., 0.5, -1., 0.2, 0.3), particle(7.475, 2., 0.5, 1., 0., -1.),
+  std::vector<Particle<2>> particles = {particle(0.49, 2., 0.5, -1., 0.2, 0.3), particle(7.475, 2., 0.5, 1., 0., -1.),
                                      particle(4., 2., 0.5, 0.5, 0.5)};
   std::vector<Tensor<1, 2>> old_velocity;
   for (const auto &P : particles)
@@ -178,7 +178,7 @@ TEST(CollisionStep, ConservesMomentumAcrossThePeriodicBoundaryAndSlowsTheApproac
   auto momentum = [&](unsigned int k) {
     double m = 0;
     for (const auto &P : particles)
-      m += P.area() * P.velocity[k];
+      m += P.volume() * P.velocity[k];
     return m;
   };
   const double mx = momentum(0), my = momentum(1);
@@ -191,7 +191,7 @@ TEST(CollisionStep, ConservesMomentumAcrossThePeriodicBoundaryAndSlowsTheApproac
   const double closing_after = particles[1].velocity[0] - particles[0].velocity[0];
   // the normal part of (72) alone: (M/dt) dV = -c_n V on each of the two, c_n the squeeze coefficient minus its cut-off value
   const double c_n = 1.5 * M_PI * 0.1 * (std::pow(0.5 / 0.015, 1.5) - std::pow(0.5 * 16, 1.5));
-  const double M   = 1.01 * particles[0].area();
+  const double M   = 1.01 * particles[0].volume();
   EXPECT_NEAR(closing_after, closing_before / (1 + 2 * c_n * 1e-3 / M), 1e-6 * closing_before);
   EXPECT_NEAR(model.last_force()[0][0] + model.last_force()[1][0], 0., 1e-9 * std::abs(model.last_force()[0][0]));
   EXPECT_GT(std::abs(model.last_force()[0][0]), 100.);
@@ -202,7 +202,7 @@ TEST(CollisionStep, OverlapBeyondTheLimitNamesThePair)
 {
   const Parameters      p = periodic_box(8., 4.);
   CollisionModel        model(p, 1. / 16);
-  std::vector<Particle> particles = {particle(2., 2., 0.5, 0., 0.), particle(2.99, 2., 0.5, 0., 0.)};
+  std::vector<Particle<2>> particles = {particle(2., 2., 0.5, 0., 0.), particle(2.99, 2., 0.5, 0., 0.)};
   EXPECT_NO_THROW(model.check_overlap(particles, 1., true)); // 0.02 a < 0.05 a
   particles[1].center[0] = 2.97;                              // 0.06 a
   try
@@ -229,11 +229,11 @@ TEST(NeighbourList, FindsTheSamePairsAsAllPairs)
       g.height        = 6.;
       g.periodic_in_x = periodic;
       std::mt19937              random(3);
-      std::vector<Particle>     particles;
+      std::vector<Particle<2>>     particles;
       std::uniform_real_distribution<double> x(0.3, 9.7), y(0.3, 5.7), a(0.1, 0.3);
       for (unsigned int k = 0; k < 300; ++k)
         particles.push_back(particle(x(random), y(random), a(random), 0., 0.));
-      NeighbourList list(g);
+      NeighbourList<2> list(g);
       const double  reach = 0.1;
       list.update(particles, reach);
       std::vector<std::pair<unsigned int, unsigned int>> expected, found;

@@ -15,17 +15,17 @@ namespace
 {
   constexpr double a = 0.5, h = 1. / 16; // the paper's h = a/8
 
-  std::vector<Particle> one_particle(double orientation = 0.)
+  std::vector<Particle<2>> one_particle(double orientation = 0.)
   {
     ParticleDescription d;
-    d.center = Point<2>(2., 3.);
+    d.center = Point<3>(2., 3., 0.);
     d.radius = a;
-    Particle p(d);
+    Particle<2> p(d);
     p.orientation = orientation;
     return {p};
   }
 
-  double farthest(const CouplingPoints &points, const Point<2> &centre)
+  double farthest(const CouplingPoints<2> &points, const Point<2> &centre)
   {
     double r = 0.;
     for (const auto &x : points.location)
@@ -33,7 +33,7 @@ namespace
     return r;
   }
 
-  double total_weight(const CouplingPoints &points)
+  double total_weight(const CouplingPoints<2> &points)
   {
     double w = 0.;
     for (const double wq : points.weight)

@@ -18,13 +18,13 @@ namespace
 {
   constexpr double h = 1. / 16; // a = 0.5: the paper's h = a/8
 
-  std::vector<Particle> two_particles()
+  std::vector<Particle<2>> two_particles()
   {
-    std::vector<Particle> particles;
+    std::vector<Particle<2>> particles;
     for (const double x : {1., 3.})
       {
         ParticleDescription d;
-        d.center = Point<2>(x, 2.);
+        d.center = Point<3>(x, 2., 0.);
         d.radius = 0.5;
         particles.emplace_back(d);
       }

@@ -93,12 +93,12 @@ TEST(Parameters, GeometryContainsDiskAndSeparation)
   GeometryParameters g;
   g.length = 2;
   g.height = 1;
-  EXPECT_TRUE(g.contains_disk(Point<2>(1, 0.5), 0.4));
-  EXPECT_FALSE(g.contains_disk(Point<2>(0.3, 0.5), 0.4));
-  EXPECT_FALSE(g.contains_disk(Point<2>(1, 0.5), 0.5)); // touching is outside
+  EXPECT_TRUE(g.contains_ball(Point<2>(1, 0.5), 0.4));
+  EXPECT_FALSE(g.contains_ball(Point<2>(0.3, 0.5), 0.4));
+  EXPECT_FALSE(g.contains_ball(Point<2>(1, 0.5), 0.5)); // touching is outside
   EXPECT_NEAR(g.separation(Point<2>(0.1, 0), Point<2>(1.9, 0))[0], 1.8, 1e-15);
   g.periodic_in_x = true;
-  EXPECT_TRUE(g.contains_disk(Point<2>(0.1, 0.5), 0.4)); // wraps in x
+  EXPECT_TRUE(g.contains_ball(Point<2>(0.1, 0.5), 0.4)); // wraps in x
   EXPECT_NEAR(g.separation(Point<2>(0.1, 0), Point<2>(1.9, 0))[0], -0.2, 1e-15);
 }
 

@@ -6,14 +6,14 @@
 
 namespace dlmfd_unit
 {
-  inline dlmfd::Particle particle(const double x, const double y, const double a, const double ux, const double uy,
-                                  const double omega = 0.)
+  inline dlmfd::Particle<2> particle(const double x, const double y, const double a, const double ux, const double uy,
+                                     const double omega = 0.)
   {
-    dlmfd::ParticleDescription d;
-    d.center           = dealii::Point<2>(x, y);
-    d.radius           = a;
-    d.velocity         = dealii::Tensor<1, 2>({ux, uy});
-    d.angular_velocity = omega;
-    return dlmfd::Particle(d);
+    dlmfd::Particle<2> P;
+    P.center           = dealii::Point<2>(x, y);
+    P.radius           = a;
+    P.velocity         = dealii::Tensor<1, 2>({ux, uy});
+    P.angular_velocity = omega;
+    return P;
   }
 } // namespace dlmfd_unit

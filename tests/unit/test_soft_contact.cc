@@ -94,7 +94,7 @@ namespace
 
   /// Runs the collision step and the move until no contact is left (and at
   /// least @p min_steps steps); returns the steps in contact.
-  unsigned int collide(CollisionModel &model, std::vector<Particle> &particles, const double dt,
+  unsigned int collide(CollisionModel &model, std::vector<Particle<2>> &particles, const double dt,
                        const unsigned int max_steps = 2000)
   {
     unsigned int in_contact = 0, steps = 0;
@@ -111,7 +111,7 @@ namespace
         const auto &carried = *model.fluid_step_force();
         for (unsigned int p = 0; p < carried.size(); ++p)
           {
-            const double M = dry_density_ratio * particles[p].area(), I = dry_density_ratio * particles[p].moment_of_inertia();
+            const double M = dry_density_ratio * particles[p].volume(), I = dry_density_ratio * particles[p].moment_of_inertia();
             particles[p].velocity += dt / M * Tensor<1, 2>({carried[p][0], carried[p][1]});
             particles[p].angular_velocity += dt / I * carried[p][2];
           }
@@ -140,11 +140,11 @@ TEST(SoftContact, DryBinaryCollisionGivesTheRestitutionCoefficientAndDuration)
       CollisionModel   model(p, 1. / 8);
       // unequal disks, head on along a tilted line of centres
       const Tensor<1, 2>    n({0.6, 0.8});
-      std::vector<Particle> particles = {particle(3., 3., 0.5, 0., 0.), particle(0., 0., 0.3, 0., 0.)};
+      std::vector<Particle<2>> particles = {particle(3., 3., 0.5, 0., 0.), particle(0., 0., 0.3, 0., 0.)};
       particles[1].center   = particles[0].center + (0.8 + 0.004) * n;
       particles[0].velocity = 0.7 * n;
       particles[1].velocity = -0.5 * n;
-      const double m0 = particles[0].area(), m1 = particles[1].area();
+      const double m0 = particles[0].volume(), m1 = particles[1].volume();
       const Tensor<1, 2> momentum = m0 * particles[0].velocity + m1 * particles[1].velocity;
       const double       approach = (particles[0].velocity - particles[1].velocity) * n;
       const unsigned int steps    = collide(model, particles, p.time.time_step);
@@ -174,7 +174,7 @@ TEST(SoftContact, ObliqueImpactOnAWallFollowsTheImpulseTheory)
     {
       const Parameters      p = dry_box(e, mu_c);
       CollisionModel        model(p, 1. / 8);
-      std::vector<Particle> particles = {particle(4., a + 0.002, a, psi * v_n, -v_n)};
+      std::vector<Particle<2>> particles = {particle(4., a + 0.002, a, psi * v_n, -v_n)};
       collide(model, particles, p.time.time_step);
       const auto  &P       = particles[0];
       const double out_n   = P.velocity[1];
@@ -192,9 +192,9 @@ TEST(SoftContact, ObliqueImpactOnAWallFollowsTheImpulseTheory)
       else
         EXPECT_NEAR(out_psi, -e * psi, 0.05 * psi) << "psi " << psi;
       // the angular momentum about the contact point is conserved by a wall force through it
-      const double I = 0.5 * P.area() * a * a;
-      EXPECT_NEAR(I * P.angular_velocity - P.area() * a * P.velocity[0], -P.area() * a * psi * v_n,
-                  1e-12 * P.area() * a * psi * v_n)
+      const double I = 0.5 * P.volume() * a * a;
+      EXPECT_NEAR(I * P.angular_velocity - P.volume() * a * P.velocity[0], -P.volume() * a * psi * v_n,
+                  1e-12 * P.volume() * a * psi * v_n)
         << "psi " << psi;
     }
 }
@@ -203,15 +203,15 @@ TEST(SoftContact, FrictionalPairCollisionConservesMomentumAndAngularMomentum)
 {
   const Parameters      p = dry_box(0.7, 0.3);
   CollisionModel        model(p, 1. / 8);
-  std::vector<Particle> particles = {particle(3., 3., 0.4, 0.3, 0.1, 2.), particle(3.79, 3.3, 0.45, -0.4, -0.2, -1.)};
+  std::vector<Particle<2>> particles = {particle(3., 3., 0.4, 0.3, 0.1, 2.), particle(3.79, 3.3, 0.45, -0.4, -0.2, -1.)};
   auto totals = [&]() {
     Tensor<1, 2> P;
     double       L = 0.;
     for (const auto &b : particles)
       {
-        P += b.area() * b.velocity;
-        L += 0.5 * b.area() * b.radius * b.radius * b.angular_velocity +
-             b.area() * (b.center[0] * b.velocity[1] - b.center[1] * b.velocity[0]);
+        P += b.volume() * b.velocity;
+        L += 0.5 * b.volume() * b.radius * b.radius * b.angular_velocity +
+             b.volume() * (b.center[0] * b.velocity[1] - b.center[1] * b.velocity[0]);
       }
     return std::make_pair(P, L);
   };
@@ -234,8 +234,8 @@ TEST(SoftContact, RestingDiskCarriesItsWeightOutOfTheFluidStep)
   const Parameters      p = dry_box(0.5, 0.2);
   CollisionModel        model(p, 1. / 8);
   const double          g = 0.5;
-  std::vector<Particle> particles = {particle(3., 0.5 + 0.01, 0.5, 0.02, -0.2)};
-  const double          dt = p.time.time_step, M = dry_density_ratio * particles[0].area();
+  std::vector<Particle<2>> particles = {particle(3., 0.5 + 0.01, 0.5, 0.02, -0.2)};
+  const double          dt = p.time.time_step, M = dry_density_ratio * particles[0].volume();
   double                fluid_step_change = 0.;
   for (unsigned int step = 0; step < 3000; ++step)
     {
@@ -308,7 +308,7 @@ TEST(SoftContact, OverlapBeyondTheContactLimitNamesThePairAndTheRemedy)
 {
   const Parameters      p = dry_box(0.9, 0.1);
   CollisionModel        model(p, 1. / 8);
-  std::vector<Particle> particles = {particle(2., 2., 0.5, 0., 0.), particle(2.96, 2., 0.5, 0., 0.)};
+  std::vector<Particle<2>> particles = {particle(2., 2., 0.5, 0., 0.), particle(2.96, 2., 0.5, 0., 0.)};
   EXPECT_NO_THROW(model.check_overlap(particles, 1., true)); // 0.08 a < 0.1 a
   particles[1].center[0] = 2.94;                              // 0.12 a
   try

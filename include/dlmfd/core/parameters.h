@@ -5,6 +5,7 @@
 // (2006): lengths by L_c, velocities by U_c, temperature by T_m - T_0.
 #pragma once
 
+#include <cmath>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -75,11 +76,35 @@ namespace dlmfd
     /// The cells along direction d.
     unsigned int n_cells(const unsigned int d) const;
     double       cell_size() const { return 1. / cells_per_unit_length; }
-    /// Whether the disk (c, r) lies strictly inside the box (only in the
-    /// directions that are not periodic).
-    bool contains_disk(const Point<2> &c, double r) const;
+    /// Whether the disk or ball (c, r) lies strictly inside the box (only
+    /// in the directions that are not periodic).
+    template <int dim>
+    bool contains_ball(const Point<dim> &c, const double r) const
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        if (!periodic(d) && !(c[d] - r > 0 && c[d] + r < extent(d)))
+          return false;
+      return true;
+    }
     /// b - a, the shortest way round in the periodic directions.
-    Tensor<1, 2> separation(const Point<2> &a, const Point<2> &b) const;
+    template <int dim>
+    Tensor<1, dim> separation(const Point<dim> &a, const Point<dim> &b) const
+    {
+      Tensor<1, dim> s = b - a;
+      for (unsigned int d = 0; d < dim; ++d)
+        if (periodic(d))
+          s[d] -= extent(d) * std::round(s[d] / extent(d));
+      return s;
+    }
+    /// @p x wrapped into the box in its periodic directions.
+    template <int dim>
+    Point<dim> wrap(Point<dim> x) const
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        if (periodic(d))
+          x[d] -= extent(d) * std::floor(x[d] / extent(d));
+      return x;
+    }
 
     static void declare_parameters(ParameterHandler &prm);
     void        parse_parameters(ParameterHandler &prm);
@@ -231,12 +256,15 @@ namespace dlmfd
   };
 
   /// A particle as the input gives it (dimensionless, Section 2.3).
+  /// A particle as the .prm gives it, in three components for both
+  /// dimensions (2D: z = 0, and the angular velocity about z only);
+  /// particles/particle.h turns it into the state of a dim-dimensional body.
   struct ParticleDescription
   {
-    Point<2>     center;
+    Point<3>     center;
     double       radius = 0.;
-    Tensor<1, 2> velocity;                  // U
-    double       angular_velocity    = 0.; // omega
+    Tensor<1, 3> velocity;                  // U
+    Tensor<1, 3> angular_velocity;          // omega (2D: its z component)
     double       surface_temperature = 0.; // T_b of (48)
   };
 
@@ -371,7 +399,7 @@ namespace dlmfd
     double                density_ratio           = 1.; // rho_r (35)
     double                thermal_expansion_ratio = 0.; // beta_r (36)
     double                channel_shift_height    = 0.; // Section 4.2; 0: off
-    Tensor<1, 2>          impulse;                       // P on every free particle at t = 0: the force P/dt in step 1
+    Tensor<1, 3>          impulse;                       // P on every free particle at t = 0: the force P/dt in step 1 (2D: z = 0)
     SolidTemperatureScheme solid_scheme            = SolidTemperatureScheme::coupled;
     double                conductivity_ratio      = 1.; // k_r = k_s / k_f
     double                heat_capacity_ratio     = 1.; // c_pr = c_ps / c_pf
@@ -405,9 +433,11 @@ namespace dlmfd
     static void declare_parameters(ParameterHandler &prm);
     /// Reads the entries and the particle file (if any); relative particle
     /// file names are relative to the directory of @p prm_file.
-    void parse_parameters(ParameterHandler &prm, const std::string &prm_file);
+    /// @p dim: the particle entries' format (2D: x, y, radius, ux, uy,
+    /// omega, T; 3D: x, y, z, radius, ux, uy, uz, omega_x, omega_y, omega_z, T).
+    void parse_parameters(ParameterHandler &prm, const std::string &prm_file, unsigned int dim);
     /// Particles inside the box and not overlapping; InputError otherwise.
-    void check(const GeometryParameters &geometry, const std::string &prm_file) const;
+    void check(const GeometryParameters &geometry, const std::string &prm_file, unsigned int dim) const;
   };
   /// All parameters of one case.
   struct Parameters

@@ -34,7 +34,8 @@ namespace dlmfd
     void write(const std::string &name, const dealii::Vector<double> &values);
     void write(const std::string &name, double value);
     void write(const std::string &name, const std::vector<std::string> &values);
-    void write(const std::string &name, const std::vector<dealii::Tensor<1, 2>> &values);
+    template <int dim>
+    void write(const std::string &name, const std::vector<dealii::Tensor<1, dim>> &values);
     /// The end marker: a file without it is incomplete.
     void finish();
 
@@ -53,7 +54,8 @@ namespace dlmfd
     void                                read(const std::string &name, dealii::Vector<double> &values);
     double                              scalar(const std::string &name);
     std::vector<std::string>            strings(const std::string &name);
-    std::vector<dealii::Tensor<1, 2>>   tensors(const std::string &name, long expected_size = -1);
+    template <int dim = 2>
+    std::vector<dealii::Tensor<1, dim>> tensors(const std::string &name, long expected_size = -1);
     /// The end marker must come next.
     void finish();
     const std::string &file_name() const { return file; }

@@ -27,18 +27,20 @@ namespace dlmfd
   public:
     /// Plans the exchanges for @p field (its DoFs, homogeneous constraints,
     /// inverse lumped mass and the layout of its new solution).
-    FieldCorrection(const FluidField<2> &field, MPI_Comm comm);
+    template <int dim>
+    FieldCorrection(const FluidField<dim> &field, MPI_Comm comm);
 
     /// dt M_L^-1 C v, constraints distributed, in the ghosted layout of
     /// the field's new solution (owned and ghost entries).
-    const TrilinosWrappers::MPI::Vector &compute(const CouplingOperator &C, const Vector<double> &v, double dt);
+    const TrilinosWrappers::MPI::Vector &compute(const CouplingMatrix &C, const Vector<double> &v, double dt);
 
     /// new solution += compute(C, v, dt), entry by entry (the ghosts are
     /// copies on both sides: no exchange).
-    void add_to_field(const CouplingOperator &C, const Vector<double> &v, double dt);
+    void add_to_field(const CouplingMatrix &C, const Vector<double> &v, double dt);
 
   private:
-    FluidField<2>                 field;
+    const TrilinosWrappers::MPI::Vector *inverse_lumped_mass;
+    TrilinosWrappers::MPI::Vector       *new_solution;
     TrilinosWrappers::MPI::Vector owned, ghosted;
     std::unique_ptr<FieldExchange> exchange; // the homogeneous constraints and the ghosts
   };

@@ -23,7 +23,7 @@
 // particle unknowns are eliminated exactly instead, with work linear in the
 // number of particles N:
 //   mu_0 = A^-1 (g_0 - C^T x*)                         (one Uzawa CG),
-//   S W = R^T mu_0 - b,  S = R^T A^-1 R + K/dt          (CG on the 3N velocities),
+//   S W = R^T mu_0 - b,  S = R^T A^-1 R + K/dt          (CG on the n_modes N velocities),
 //   dlambda = mu_0 - A^-1 R W                          (one Uzawa CG).
 // R^T A^-1 R is the discrete mass of the fluid the particle drags, per dt, so
 // S is regular for every rho_r > 0: neutrally buoyant (K = 0) and light
@@ -32,15 +32,15 @@
 // each rank's block is A^-1 itself: it preconditions the Uzawa CGs, which
 // therefore take one iteration on any number of ranks, and gives the exact
 // first guess of every response A^-1 R x (the CG then only checks the
-// residual). The CG on S is preconditioned by its exact 3 x 3
+// residual). The CG on S is preconditioned by its exact n_modes x n_modes
 // blocks R_p^T A_pp^-1 R_p + K_p/dt (particle_blocks.h): A couples two
 // particles only where their multiplier points share a fluid node, so for a
 // particle apart from the others its block is exact.
 //
 // A is distributed by particle (schur_matrix.h): the Uzawa
-// CGs run on distributed multiplier vectors, the CG on S on the 3N
+// CGs run on distributed multiplier vectors, the CG on S on the n_modes N
 // velocities, which every rank holds (R^T x is a sum over each particle's
-// DoFs on its owner, then one reduction of 3N numbers). The constraint
+// DoFs on its owner, then one reduction of n_modes N numbers). The constraint
 // residual g - C^T x is formed on the owners of the multiplier DoFs (each
 // rank samples at the points in its cells and sends the values of DoFs it
 // does not own to their owner, SchurMatrix::sum_to_owners), not by a
@@ -64,34 +64,46 @@
 namespace dlmfd
 {
   /// The rigid motions of the particles as multiplier vectors, the R of
-  /// (51)-(53): (R V)_j = m_j U_{p(j), c(j)} + t_j omega_{p(j)}, with m_j =
-  /// int psi_j and t_j = int psi_j (e_z x r)_{c(j)}, r = x - X_{p(j)}. One
-  /// value per multiplier DoF and mode kind, not one vector per mode.
+  /// (51)-(53): (R V)_j = m_j U_{p(j), c(j)} + sum_k t^k_j omega^k_{p(j)},
+  /// with m_j = int psi_j and t^k_j = int psi_j (e_k x r)_{c(j)}, r = x -
+  /// X_{p(j)} (2D: one rotation, e_z; 3D: three). One value per multiplier
+  /// DoF and mode kind, not one vector per mode. V holds n_modes() values per
+  /// particle: U_0 .. U_{dim-1}, then the rotations.
   class RigidMotions
   {
   public:
     /// @p partition: how the multiplier DoFs are distributed.
-    void reinit(const MultiplierSupport &support, const Vector<double> &translation_weights,
-                const Vector<double> &rotation_weights, unsigned int n_particles, const SchurMatrix &partition);
+    void reinit(const MultiplierDofs &support, const Vector<double> &translation_weights,
+                const std::vector<Vector<double>> &rotation_weights, unsigned int n_particles,
+                const SchurMatrix &partition);
     unsigned int n_particles() const { return n_particle; }
-    /// RV = R V (V: U_x, U_y, omega per particle).
+    /// Velocity unknowns per particle: 3 in 2D, 6 in 3D.
+    unsigned int n_modes() const { return n_mode; }
+    /// RV = R V.
     void apply(const Vector<double> &V, Vector<double> &RV) const;
     void apply(const Vector<double> &V, TrilinosWrappers::MPI::Vector &RV) const;
-    /// RtL = R^T lambda (every rank gets all 3N values).
+    /// RtL = R^T lambda (every rank gets all n_modes N values).
     void apply_transpose(const Vector<double> &lambda, Vector<double> &RtL) const;
     void apply_transpose(const TrilinosWrappers::MPI::Vector &lambda, Vector<double> &RtL) const;
-    /// R_k(j): the weight of multiplier DoF j in mode k (0, 1: U_x, U_y; 2: omega) of its particle.
+    /// R_k(j): the weight of multiplier DoF j in mode k of its particle.
     double weight(unsigned int j, unsigned int k) const
     {
-      return k == 2 ? rotation(j) : (component[j] == k ? translation(j) : 0.);
+      const unsigned int dim = n_mode - rotation.size();
+      return k >= dim ? rotation[k - dim](j) : (component[j] == k ? translation(j) : 0.);
     }
     const std::vector<unsigned int> &particle_of_dof() const { return particle; }
 
   private:
-    unsigned int              n_particle = 0;
-    std::vector<unsigned int> particle, component;
-    Vector<double>            translation, rotation;
-    const SchurMatrix        *partition = nullptr;
+    /// (R V)_j
+    double mode_sum(unsigned int j, const Vector<double> &V) const;
+    /// RtL += lambda_j R_.(j)
+    void add_transpose(unsigned int j, double lambda_j, Vector<double> &RtL) const;
+
+    unsigned int                n_particle = 0, n_mode = 0;
+    std::vector<unsigned int>   particle, component;
+    Vector<double>              translation;
+    std::vector<Vector<double>> rotation;
+    const SchurMatrix          *partition = nullptr;
   };
 
   /// The free particles' equations (52) in the multiplier sub-problem.
@@ -99,17 +111,18 @@ namespace dlmfd
   {
     const RigidMotions       *motions = nullptr;
     const ParticleBlocks     *blocks  = nullptr; // blockdiag(A_pp), factorised
-    Vector<double>            mass_over_dt; // K/dt per particle and mode (3N)
+    Vector<double>            mass_over_dt; // K/dt per particle and mode (n_modes N)
     Vector<double>            rhs;          // F - R^T lambda^n + K V^n/dt
     Vector<double>            velocity;     // V^{n+1}: the result
     unsigned int              outer_iterations = 0; // CG iterations on S (the result)
   };
 
+  template <int dim>
   class MultiplierConstraint
   {
   public:
-    MultiplierConstraint(const std::string &name, const MultiplierSupport &multiplier,
-                         const FluidField<2> &field, const UniformCellLocator<2> &locator,
+    MultiplierConstraint(const std::string &name, const MultiplierSupport<dim> &multiplier,
+                         const FluidField<dim> &field, const UniformCellLocator<dim> &locator,
                          const ParticleParameters &parameters, MPI_Comm comm);
 
     /// Re-locates the multiplier points after the particles have moved
@@ -125,10 +138,10 @@ namespace dlmfd
     UzawaResult enforce(const Vector<double> &g, double dt, double time, FreeParticles *bodies = nullptr);
 
     const Vector<double>    &multiplier() const { return lambda; }
-    const CouplingOperator  &coupling() const { return *C; }
+    const CouplingOperator<dim> &coupling() const { return *C; }
     /// A = C^T M_L^-1 C per unit dt, assembled and distributed by particle.
     const SchurMatrix       &schur() const { return schur_matrix; }
-    const MultiplierSupport &support() const { return multiplier_support; }
+    const MultiplierSupport<dim> &support() const { return multiplier_support; }
     const UzawaResult       &last() const { return last_result; }
 
     /// The checkpoint: lambda^n (the rest follows from the particles' positions).
@@ -150,10 +163,10 @@ namespace dlmfd
     std::string failure_message(unsigned int iterations, double residual, double target, double time) const;
 
     std::string                       name;
-    const MultiplierSupport          &multiplier_support;
-    FluidField<2>                     field;
-    const UniformCellLocator<2>      &locator;
-    std::unique_ptr<CouplingOperator> C;
+    const MultiplierSupport<dim>          &multiplier_support;
+    FluidField<dim>                        field;
+    const UniformCellLocator<dim>         &locator;
+    std::unique_ptr<CouplingOperator<dim>> C;
     double                            tolerance;
     unsigned int                      max_iterations;
     MPI_Comm                          comm;

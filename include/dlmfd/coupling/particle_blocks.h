@@ -23,7 +23,7 @@ namespace dlmfd
   {
   public:
     /// A_bd of @p A, factorised.
-    void update(const SchurMatrix &A, const MultiplierSupport &support);
+    void update(const SchurMatrix &A, const MultiplierDofs &support);
 
     /// z = A_bd^-1 r (blocks per unit dt: pass dt). r and z distributed like A.
     void apply_inverse(const TrilinosWrappers::MPI::Vector &r, TrilinosWrappers::MPI::Vector &z, double dt) const;

@@ -12,6 +12,13 @@
 //   the Lagrangian meshes.
 // This class wires them together: the multiplier points follow the
 // particles and are re-located after every move.
+//
+// In 3D (spheres) so far: the rigidity multiplier on the ball mesh, fixed,
+// prescribed and free motion, the fixed surface temperature on the sphere
+// mesh, the buoyancy of the fluid temperature, and the overlap check
+// (collision model = none); the collocation elements, the solid
+// temperature, the collision forces and the Brownian force are 2D
+// (Parameters::check says so at the start).
 #pragma once
 
 #include <dlmfd/coupling/multiplier_constraint.h>
@@ -24,6 +31,7 @@
 #include <dlmfd/particles/collision_model.h>
 #include <dlmfd/particles/collocation_elements.h>
 #include <dlmfd/particles/lagrangian_mesh.h>
+#include <dlmfd/particles/overlap_check.h>
 #include <dlmfd/particles/particle.h>
 #include <dlmfd/particles/particle_motion.h>
 
@@ -32,14 +40,13 @@
 
 namespace dlmfd
 {
+  template <int dim>
   class ParticleCoupling
   {
   public:
-    ParticleCoupling(const Parameters &parameters, const FluidMesh<2> &mesh, FlowDiscretisation<2> &flow,
-                     TemperatureDiscretisation<2> &temperature);
-
+    ParticleCoupling(const Parameters &parameters, const FluidMesh<dim> &mesh, FlowDiscretisation<dim> &flow,
+                     TemperatureDiscretisation<dim> &temperature);
     bool has_thermal_multiplier() const { return thermal != nullptr; }
-
     /// int lambda_T^n Y on the temperature right-hand side of (60).
     void add_temperature_force(TrilinosWrappers::MPI::Vector &f) const;
     /// (61)-(62): T^{n+1} from T* with T = T_b on the particle surfaces.
@@ -57,7 +64,7 @@ namespace dlmfd
     /// and U*, omega* of the free particles (52), whose buoyancy uses the
     /// temperature levels n and n-1; then the short-range forces (72) give
     /// U^{n+1}, omega^{n+1}. @p step keys the random force (88) if any.
-    void enforce_rigidity(unsigned int step, double dt, double time, const FieldLevels<2> &temperature);
+    void enforce_rigidity(unsigned int step, double dt, double time, const FieldLevels<dim> &temperature);
     /// X^{n+1} = X^n + dt (U^n + U^{n+1})/2 (and the orientation alike);
     /// re-locates the multiplier points. Throws RunError if a particle
     /// moved more than one cell, left the box or overlaps another one
@@ -65,25 +72,21 @@ namespace dlmfd
     void move_particles(double dt, double time);
     /// Moves every particle up by @p distance (the channel shift of Section 4.2).
     void shift_up(double distance);
-
-    using Diagnostics = ParticleDiagnostics;
+    using Diagnostics = ParticleDiagnostics<dim>;
     std::vector<Diagnostics> diagnostics() const;
-
-    const std::vector<Particle>  &particles() const { return state; }
+    const std::vector<Particle<dim>> &particles() const { return state; }
     /// The random force and impulse on particle @p p in step @p step (ParticleMotion::applied_force).
-    Tensor<1, 2> applied_force(unsigned int step, unsigned int p) const
+    Tensor<1, dim> applied_force(unsigned int step, unsigned int p) const
     {
       return motion.applied_force(step, p, parameters.time.time_step);
     }
-    const MultiplierConstraint   &rigidity() const { return *rigid; }
-    const MultiplierConstraint   *surface_temperature() const { return thermal.get(); }
-    const LagrangianMesh<2, 2>   *disk_mesh() const { return disk.get(); }
+    const MultiplierConstraint<dim> &rigidity() const { return *rigid; }
+    const MultiplierConstraint<dim> *surface_temperature() const { return thermal.get(); }
+    const LagrangianMesh<dim, dim>  *disk_mesh() const { return disk.get(); }
     /// Total distance the particles and fields were shifted up so far.
     double shifted_distance() const { return shifted; }
-
-    /// VTU of the disk meshes (lambda) and surface meshes (lambda_T), rank 0.
+    /// VTU of the ball meshes (lambda) and surface meshes (lambda_T), rank 0.
     void write_meshes(const std::string &directory, unsigned int step, double time);
-
     /// The checkpoint: the particles' motion, the multipliers, the solid
     /// temperatures, the channel shift and the Lagrangian meshes' output
     /// series. load() re-places the multiplier points where the loaded
@@ -98,31 +101,31 @@ namespace dlmfd
     void update_geometry();
     bool free_motion() const { return motion.free(); }
 
-    const Parameters     &parameters;
-    const FluidMesh<2>   &mesh;
-    ParticleMotion         motion;
-    std::vector<Particle> &state; // motion's particles
-    UniformCellLocator<2>  locator;
-
-    std::unique_ptr<LagrangianMesh<2, 2>> disk;        // rigidity multiplier on the disk mesh, or
-    std::unique_ptr<CollocationElements>  collocation; // on the collocation elements
-    std::unique_ptr<MultiplierConstraint> rigid;
-    std::unique_ptr<LagrangianMesh<1, 2>> surface;
-    std::unique_ptr<MultiplierConstraint> thermal;
-    std::unique_ptr<SolidTemperature>     solid;
-    // the buoyancy of a free particle, (52): int_P T over a scalar disk mesh
-    std::unique_ptr<LagrangianMesh<2, 2>> temperature_disk;
-    std::unique_ptr<CouplingOperator>     temperature_sampling;
-    const DoFHandler<2>                  *temperature_dofs;
-    const AffineConstraints<double>      *temperature_constraints;
-
-    Vector<double>              rigid_target, temperature_target, torque_weights;
-    RigidMotions                rigid_motions; // R of (51)-(53)
-    ParticleBlocks              rigid_blocks;  // A_pp of the rigidity multiplier
-    CollisionModel              collisions;
-    double                      shifted = 0.;
-
-    std::vector<std::pair<double, std::string>> disk_series, surface_series, solid_series;
-    MPI_Comm                                    comm;
+    const Parameters                                 &parameters;
+    const FluidMesh<dim>                             &mesh;
+    ParticleMotion<dim>                               motion;
+    std::vector<Particle<dim>>                       &state; // motion's particles
+    UniformCellLocator<dim>                           locator;
+    std::unique_ptr<LagrangianMesh<dim, dim>>         disk;        // rigidity multiplier on the ball mesh, or
+    std::unique_ptr<CollocationElements>              collocation; // on the collocation elements (2D)
+    std::unique_ptr<MultiplierConstraint<dim>>        rigid;
+    std::unique_ptr<LagrangianMesh<dim - 1, dim>>     surface;
+    std::unique_ptr<MultiplierConstraint<dim>>        thermal;
+    std::unique_ptr<SolidTemperature>                 solid; // (2D)
+    // the buoyancy of a free particle, (52): int_P T over a scalar ball mesh
+    std::unique_ptr<LagrangianMesh<dim, dim>>         temperature_disk;
+    std::unique_ptr<CouplingOperator<dim>>            temperature_sampling;
+    const DoFHandler<dim>                            *temperature_dofs;
+    const AffineConstraints<double>                  *temperature_constraints;
+    Vector<double>                                    rigid_target, temperature_target;
+    std::vector<Vector<double>>                       torque_weights; // per rotation
+    RigidMotions                                      rigid_motions;  // R of (51)-(53)
+    ParticleBlocks                                    rigid_blocks;   // A_pp of the rigidity multiplier
+    std::unique_ptr<CollisionModel>                   collisions;     // (2D; 3D: none)
+    NeighbourList<dim>                                neighbours;     // the overlap check without collision model
+    BoxWalls<dim>                                     walls;
+    double                                            shifted = 0.;
+    std::vector<std::pair<double, std::string>>       disk_series, surface_series, solid_series;
+    MPI_Comm                                          comm;
   };
 } // namespace dlmfd

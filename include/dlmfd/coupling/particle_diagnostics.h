@@ -14,25 +14,30 @@
 
 #include <deal.II/base/tensor.h>
 
+#include <array>
 #include <vector>
 
 namespace dlmfd
 {
+  template <int dim>
   struct ParticleDiagnostics
   {
-    Tensor<1, 2> force;   // F^H = -int_P lambda + S_p dU/dt
-    double       torque = 0.;
-    double       heat   = 0.; // heat to the fluid per unit time, units k_f (T_m - T_0)
-    double       temperature = 0.; // T_b, or the mean solid temperature
-    Tensor<1, 2> contact_force;         // F^s of (72): lubrication and repulsion
-    double       contact_torque = 0.;
+    Tensor<1, dim>     force; // F^H = -int_P lambda + S_p dU/dt
+    AngularVector<dim> torque{};
+    double             heat        = 0.; // heat to the fluid per unit time, units k_f (T_m - T_0)
+    double             temperature = 0.; // T_b, or the mean solid temperature
+    Tensor<1, dim>     contact_force;    // F^s of (72): lubrication and repulsion
+    AngularVector<dim> contact_torque{};
   };
 
-  /// @p torque_weights: int psi_j (e_z x r)_c of each rigidity multiplier DoF
-  /// (torque = -sum_j lambda_j torque_weights_j); @p thermal and @p solid may be null.
-  std::vector<ParticleDiagnostics> particle_diagnostics(const ParticleMotion &motion, const MultiplierConstraint &rigid,
-                                                        const Vector<double> &torque_weights,
-                                                        const CollisionModel &collisions,
-                                                        const MultiplierConstraint *thermal,
-                                                        const SolidTemperature *solid, double peclet);
+  /// @p torque_weights: per rotation k, int psi_j (e_k x r)_c of each
+  /// rigidity multiplier DoF (torque_k = -sum_j lambda_j torque_weights[k]_j);
+  /// @p contact_forces: F^s per particle (force, then torque; empty: none);
+  /// @p thermal and @p solid may be null.
+  template <int dim>
+  std::vector<ParticleDiagnostics<dim>>
+  particle_diagnostics(const ParticleMotion<dim> &motion, const MultiplierConstraint<dim> &rigid,
+                       const std::vector<Vector<double>>                             &torque_weights,
+                       const std::vector<std::array<double, n_rigid_modes(dim)>>     &contact_forces,
+                       const MultiplierConstraint<dim> *thermal, const SolidTemperature *solid, double peclet);
 } // namespace dlmfd

@@ -69,9 +69,10 @@ namespace dlmfd
   {
   public:
     /// Partitions the multiplier DoFs by cluster and assembles this rank's
-    /// block of A for the current coupling @p C of @p support with @p field.
-    void reinit(const CouplingOperator &C, const MultiplierSupport &support, const FluidField<2> &field,
-                MPI_Comm comm);
+    /// block of A for the current coupling @p C of @p support with a fluid
+    /// field: its locally owned DoFs and its inverse lumped mass.
+    void reinit(const CouplingMatrix &C, const MultiplierDofs &support, const IndexSet &fluid_owned,
+                const TrilinosWrappers::MPI::Vector &inverse_lumped_mass, MPI_Comm comm);
     /// Factorises this rank's block (after reinit()); @p name names the
     /// multiplier in the message of a singular block.
     void factorise(const std::string &name);

@@ -47,7 +47,7 @@ namespace dlmfd
     SolidConduction(const GeometryParameters &geometry, MPI_Comm comm);
 
     /// Builds G for the particles' current disks on this rank's cells.
-    void locate(const std::vector<Particle> &particles, const DoFHandler<2> &fluid_dofs,
+    void locate(const std::vector<Particle<2>> &particles, const DoFHandler<2> &fluid_dofs,
                 const AffineConstraints<double> &fluid_constraints, const UniformCellLocator<2> &locator);
 
     /// f += factor G u, condensed as CouplingOperator::spread() (Dirichlet

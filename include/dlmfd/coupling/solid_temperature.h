@@ -91,11 +91,11 @@ namespace dlmfd
   class SolidTemperature
   {
   public:
-    SolidTemperature(const std::vector<Particle> &particles, const Parameters &parameters, double h,
+    SolidTemperature(const std::vector<Particle<2>> &particles, const Parameters &parameters, double h,
                      TemperatureDiscretisation<2> &fluid_temperature, const UniformCellLocator<2> &locator, MPI_Comm comm);
 
     /// The mesh follows the particles; the coupling is re-located.
-    void move(const std::vector<Particle> &particles);
+    void move(const std::vector<Particle<2>> &particles);
 
     /// One temperature step from t^n to t^{n+1} = @p time: the fluid
     /// temperature (63) or (66) into fluid_temperature.new_temperature(), and
@@ -158,7 +158,7 @@ namespace dlmfd
     const LagrangianMesh<2, 2> &mesh() const { return disk; }
     const Vector<double>       &temperature() const { return T_s; }
     const Vector<double>       &multiplier() const { return lambda; }
-    const CouplingOperator     &coupling() const { return *C; }
+    const CouplingOperator<2>  &coupling() const { return *C; }
 
     /// The checkpoint: T_s^n, T_s^{n-1}, lambda_T^n and the simple scheme's
     /// oscillation monitor (the operators follow from the parameters).
@@ -200,7 +200,7 @@ namespace dlmfd
     const UniformCellLocator<2> &locator;
     MPI_Comm                     comm;
     LagrangianMesh<2, 2>         disk;
-    std::unique_ptr<CouplingOperator> C;
+    std::unique_ptr<CouplingOperator<2>> C;
     std::unique_ptr<Function<2>>      fluid_heat_source;
 
     SparsityPattern      pattern;

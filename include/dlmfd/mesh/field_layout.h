@@ -63,6 +63,10 @@ namespace dlmfd
   template <int dim>
   double kinetic_energy(const DoFHandler<dim> &dofs, const TrilinosWrappers::MPI::Vector &u);
 
+  /// int u (2x2 Gauss) of a ghosted vector field.
+  template <int dim>
+  Tensor<1, dim> velocity_integral(const DoFHandler<dim> &dofs, const TrilinosWrappers::MPI::Vector &u);
+
   /// int T (2x2 Gauss) of a ghosted scalar field.
   template <int dim>
   double field_integral(const DoFHandler<dim> &dofs, const TrilinosWrappers::MPI::Vector &T);

@@ -6,6 +6,7 @@
 
 #include <dlmfd/mesh/fluid_mesh.h>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -23,17 +24,17 @@ namespace dlmfd
       Point<dim>                                        reference; // in [0,1]^dim
     };
 
-    /// The locally owned cell that contains @p x (x wrapped into the box if
-    /// periodic in x), or nothing if another rank owns it. A point less than
+    /// The locally owned cell that contains @p x (x wrapped into the box in
+    /// its periodic directions), or nothing if another rank owns it. A point less than
     /// one cell outside the box is moved onto its boundary; farther out,
     /// throws RunError.
     std::optional<Location> locate(const Point<dim> &x) const;
 
   private:
     const FluidMesh<dim>                                          &mesh;
-    unsigned int                                                   nx, ny;
+    std::array<unsigned int, dim>                                  n; // cells per direction
     double                                                         h;
-    std::vector<typename Triangulation<dim>::active_cell_iterator> owned_cells; // by I + nx J
+    std::vector<typename Triangulation<dim>::active_cell_iterator> owned_cells; // by I + nx (J + ny K)
     std::vector<bool>                                              is_owned;
   };
 } // namespace dlmfd

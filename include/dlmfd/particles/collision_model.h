@@ -64,7 +64,7 @@ namespace dlmfd
     /// (72): the particles' velocities U* become U^{n+1}. @p old_velocity,
     /// @p old_angular_velocity: U^n (the repulsive forces' linearisation;
     /// the start of the soft contact's sub-steps).
-    void step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+    void step(std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
               const std::vector<double> &old_angular_velocity, double dt);
     /// collision model = soft contact: the move of the last step (X^{n+1} -
     /// X^n and the turn) as its sub-steps integrated it; else nullptr (the
@@ -81,7 +81,7 @@ namespace dlmfd
     /// The forces F^s at the particles' current positions and velocities,
     /// without changing them (into last_force(): particles that do not
     /// move freely, whose velocities are given).
-    void evaluate(const std::vector<Particle> &particles);
+    void evaluate(const std::vector<Particle<2>> &particles);
 
     /// F^s of the last step on each particle: (F_x, F_y, torque) = M (U^{n+1} - U*)/dt
     /// (after evaluate(): the forces themselves).
@@ -93,10 +93,10 @@ namespace dlmfd
     /// two particles, or a particle and a wall, overlap by more than the
     /// overlap limit (at all where no forces act: collision model = none,
     /// or particles that do not move freely, @p forces_act = false).
-    void check_overlap(const std::vector<Particle> &particles, double time, bool forces_act);
+    void check_overlap(const std::vector<Particle<2>> &particles, double time, bool forces_act);
     /// At the start: throws InputError if the model cannot serve these particles
     /// (soft contact: a radius outside the lubrication calibration), before a pair comes near.
-    void check_particles(const std::vector<Particle> &particles) const;
+    void check_particles(const std::vector<Particle<2>> &particles) const;
 
     // The pieces, for the tests. Velocities are V = (U_x, U_y, omega) per
     // body; forces (F_x, F_y, torque) likewise.
@@ -137,17 +137,17 @@ namespace dlmfd
       FullMatrix<double>          R;
       std::array<double, 6>       f;
     };
-    std::vector<ContactTerms> contact_terms(const std::vector<Particle> &particles,
+    std::vector<ContactTerms> contact_terms(const std::vector<Particle<2>> &particles,
                                             const std::vector<Tensor<1, 2>> &old_velocity, double dt);
     /// Pairs and walls within reach of the forces.
-    std::vector<Contact> find_contacts(const std::vector<Particle> &particles);
+    std::vector<Contact> find_contacts(const std::vector<Particle<2>> &particles);
     /// The normal force and its gap derivative at @p gap (a: the radius it is scaled by).
     std::pair<double, double> normal_force(double gap, double a, bool wall) const;
 
     CollisionParameters                parameters;
-    BoxWalls                           walls;
+    BoxWalls<2>                           walls;
     double                             mu, h, density_ratio;
-    NeighbourList                      neighbours;
+    NeighbourList<2>                      neighbours;
     std::unique_ptr<SoftContact>       soft; // collision model = soft contact
     std::vector<std::array<double, 3>> force;
     unsigned int                       n_contacts = 0;

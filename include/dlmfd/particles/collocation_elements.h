@@ -23,13 +23,13 @@
 
 namespace dlmfd
 {
-  class CollocationElements : public MultiplierSupport
+  class CollocationElements : public MultiplierSupport<2>
   {
   public:
-    CollocationElements(const std::vector<Particle> &particles, const ParticleParameters &parameters, double h);
+    CollocationElements(const std::vector<Particle<2>> &particles, const ParticleParameters &parameters, double h);
 
-    void                  move(const std::vector<Particle> &particles) override;
-    const CouplingPoints &points() const override { return coupling_points; }
+    void                  move(const std::vector<Particle<2>> &particles) override;
+    const CouplingPoints<2> &points() const override { return coupling_points; }
     unsigned int          n_dofs() const override { return 2 * element_particle.size(); }
     unsigned int          n_components() const override { return 2; }
     unsigned int particle_of_dof(types::global_dof_index j) const override { return element_particle[j / 2]; }
@@ -37,13 +37,13 @@ namespace dlmfd
 
   private:
     /// The points at the placement of @p particles (the construction).
-    void make_points(const std::vector<Particle> &particles);
+    void make_points(const std::vector<Particle<2>> &particles);
 
     unsigned int              n_boundary_points;
     std::vector<unsigned int> element_particle;
     std::vector<Point<2>>     element_offset; // centre in the particle frame
     std::vector<double>       element_area;
     std::vector<double>       radius; // per particle
-    CouplingPoints            coupling_points;
+    CouplingPoints<2>         coupling_points;
   };
 } // namespace dlmfd

@@ -1,12 +1,18 @@
 // The Lagrangian FE meshes attached to the particles: the surface mesh
-// (dim = 1, a polygon of N segments with vertices on the circle) that carries
-// the temperature boundary multiplier of (47)-(48), and the disk mesh
-// (dim = 2, a refined 12-cell balanced ball) that carries the rigidity
-// multiplier of (33)-(34). All particles share one Triangulation; a cell's
+// (dim = spacedim - 1: in 2D a polygon of N segments with vertices on the
+// circle, in 3D the refined six-cell hyper_sphere) that carries the
+// temperature boundary multiplier of (47)-(48), and the ball mesh (dim =
+// spacedim: a refined balanced ball, 12 cells in 2D, 32 in 3D) that carries
+// the rigidity multiplier of (33)-(34) and the solid temperature. All particles share one Triangulation; a cell's
 // material id is the index of its particle. Every rank holds the whole mesh.
 // The mesh follows its particles rigidly: move() places every vertex at
 // centre + R(orientation) (its position in the particle frame), and the
-// coupling points, computed once by an FEValues pass, go along with it.
+// coupling points, computed once by an FEValues pass, go along with it. It
+// turns with the particle (angle or quaternion, particle.h) rather than
+// staying put: a discrete sphere is not rotation-invariant (its cells are
+// not), and a mesh that stayed would let the multiplier's discretisation
+// error of a spinning body rotate against it; turning, a body's coupling is
+// the same in its own frame at every step.
 //
 // Geometry::curved (the default): the cells on the particle surface are
 // curved, their boundary edge (dim = 2) or the cell itself (dim = 1) lying
@@ -36,8 +42,8 @@
 
 namespace dlmfd
 {
-  template <int dim, int spacedim = 2>
-  class LagrangianMesh : public MultiplierSupport
+  template <int dim, int spacedim>
+  class LagrangianMesh : public MultiplierSupport<spacedim>
   {
   public:
     enum class Geometry
@@ -51,11 +57,11 @@ namespace dlmfd
     /// velocity) of FE_Q(@p degree). The coupling rule for degree p: the
     /// trapezoidal rule is the nodal one (QTrapezoid for p = 1, the
     /// Gauss-Lobatto points of the Q2 nodes for p = 2), Gauss is QGauss(p + 1).
-    LagrangianMesh(const std::vector<Particle> &particles, const ParticleParameters &parameters, double h,
+    LagrangianMesh(const std::vector<Particle<spacedim>> &particles, const ParticleParameters &parameters, double h,
                    unsigned int n_components, Geometry geometry = Geometry::curved, unsigned int degree = 1);
 
-    void                  move(const std::vector<Particle> &particles) override;
-    const CouplingPoints &points() const override { return coupling_points; }
+    void                  move(const std::vector<Particle<spacedim>> &particles) override;
+    const CouplingPoints<spacedim> &points() const override { return coupling_points; }
     unsigned int          n_dofs() const override { return dofs.n_dofs(); }
     unsigned int          n_components() const override { return finite_element->n_components(); }
     unsigned int particle_of_dof(types::global_dof_index i) const override { return dof_particle[i]; }
@@ -76,9 +82,9 @@ namespace dlmfd
   private:
     /// The quadrature points, weights and shape values at the placement of
     /// @p particles (the construction: move() carries them along).
-    void make_points(const std::vector<Particle> &particles);
+    void make_points(const std::vector<Particle<spacedim>> &particles);
     /// Attaches to manifold id p a SphericalManifold about particle p's centre.
-    void attach_surface_manifolds(const std::vector<Particle> &particles);
+    void attach_surface_manifolds(const std::vector<Particle<spacedim>> &particles);
 
     Triangulation<dim, spacedim>             tria;
     std::unique_ptr<FESystem<dim, spacedim>> finite_element;
@@ -90,6 +96,6 @@ namespace dlmfd
     std::vector<unsigned int>                dof_particle, dof_component;
     std::vector<unsigned int>                vertex_particle; // by vertex index
     std::vector<Tensor<1, spacedim>>         vertex_offset;   // in the particle frame
-    CouplingPoints                           coupling_points;
+    CouplingPoints<spacedim>                 coupling_points;
   };
 } // namespace dlmfd

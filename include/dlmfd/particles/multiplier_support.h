@@ -22,6 +22,7 @@ namespace dlmfd
 {
   using namespace dealii;
 
+  template <int dim>
   struct CouplingPoints
   {
     struct Shape
@@ -30,37 +31,43 @@ namespace dlmfd
       unsigned int            component; // the fluid component it couples to
       double                  value;     // psi_j(x_q)
     };
-    std::vector<Point<2>>     location;
+    std::vector<Point<dim>>   location;
     std::vector<double>       weight;
     std::vector<unsigned int> particle;
     std::vector<unsigned int> first_shape; // shapes of point q: [first_shape[q], first_shape[q+1])
     std::vector<Shape>        shapes;
-    std::vector<Tensor<1, 2>> offset; // of each point from its particle's centre, in the particle frame
+    std::vector<Tensor<1, dim>> offset; // of each point from its particle's centre, in the particle frame
 
     unsigned int size() const { return location.size(); }
     void         clear();
-    void         add_point(const Point<2> &x, double w, unsigned int particle_index);
+    void         add_point(const Point<dim> &x, double w, unsigned int particle_index);
     void         add_shape(types::global_dof_index dof, unsigned int component, double value);
     /// After the last point: records each point in its particle's frame.
-    void close(const std::vector<Particle> &particles);
+    void close(const std::vector<Particle<dim>> &particles);
     /// Places every point where the particles' current centres and
     /// orientations carry it; weights and shapes stay.
-    void follow(const std::vector<Particle> &particles);
+    void follow(const std::vector<Particle<dim>> &particles);
   };
 
-  class MultiplierSupport
+  /// The multiplier's unknowns: which particle and fluid component each
+  /// DoF belongs to (all the Schur complement and its blocks need to know).
+  class MultiplierDofs
   {
   public:
-    virtual ~MultiplierSupport() = default;
-
-    /// Re-places the points for the particles' current centres and orientations.
-    virtual void move(const std::vector<Particle> &particles) = 0;
-
-    virtual const CouplingPoints &points() const = 0;
-    virtual unsigned int          n_dofs() const = 0;
-    /// Multiplier components (1: temperature, 2: velocity).
+    virtual ~MultiplierDofs() = default;
+    virtual unsigned int n_dofs() const = 0;
+    /// Multiplier components (1: temperature, dim: velocity).
     virtual unsigned int n_components() const = 0;
     virtual unsigned int particle_of_dof(types::global_dof_index j) const  = 0;
     virtual unsigned int component_of_dof(types::global_dof_index j) const = 0;
+  };
+
+  template <int dim>
+  class MultiplierSupport : public MultiplierDofs
+  {
+  public:
+    /// Re-places the points for the particles' current centres and orientations.
+    virtual void move(const std::vector<Particle<dim>> &particles) = 0;
+    virtual const CouplingPoints<dim> &points() const = 0;
   };
 } // namespace dlmfd

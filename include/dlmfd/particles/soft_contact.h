@@ -59,13 +59,13 @@ namespace dlmfd
     /// over the step. @p old_velocity, @p old_angular_velocity: U^n.
     /// @p force: the short-range force of the step per particle (F_x, F_y,
     /// torque), M (U^{n+1} - U*)/dt + the fluid_step_force() the step's U* had.
-    void step(std::vector<Particle> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+    void step(std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
               const std::vector<double> &old_angular_velocity, double dt, std::vector<std::array<double, 3>> &force);
     /// The forces at the current positions and velocities (particles whose
     /// motion is given): the lubrication correction and the normal contact.
-    void evaluate(const std::vector<Particle> &particles, std::vector<std::array<double, 3>> &force);
+    void evaluate(const std::vector<Particle<2>> &particles, std::vector<std::array<double, 3>> &force);
     /// Throws InputError if a radius lies outside the lubrication correction's calibration.
-    void check_particles(const std::vector<Particle> &particles) const;
+    void check_particles(const std::vector<Particle<2>> &particles) const;
 
     /// The move of the last step, X^{n+1} - X^n and theta^{n+1} - theta^n.
     const std::vector<Tensor<1, 2>> &displacement() const { return moved; }
@@ -89,7 +89,7 @@ namespace dlmfd
       Key          key;
       Tensor<1, 2> separation; // X_q - X_p at X^n (pairs: the shortest way round); walls: distance x normal
     };
-    std::vector<Candidate> candidates(const std::vector<Particle> &particles, double reach);
+    std::vector<Candidate> candidates(const std::vector<Particle<2>> &particles, double reach);
     /// A candidate's contact geometry with the bodies moved by @p shift_p, @p shift_q from X^n
     /// (a wall: the particle is q): n from p (or the wall) towards q, the surface gap, and the
     /// moment arms from the centres to the contact point (a wall's: infinite).
@@ -139,7 +139,7 @@ namespace dlmfd
     template <typename T>
     std::vector<T> gather(const std::vector<T> &mine) const;
     /// The sub-steps of one cluster, with its own system; returns the forces acting in its last sub-step.
-    unsigned int integrate(const std::vector<Particle> &particles, const std::vector<Candidate> &found,
+    unsigned int integrate(const std::vector<Particle<2>> &particles, const std::vector<Candidate> &found,
                            const Cluster &cluster, const std::vector<Tensor<1, 2>> &old_velocity,
                            const std::vector<double> &old_angular_velocity,
                            const std::vector<std::array<double, 3>> &in_fluid_step, double dt,
@@ -155,11 +155,11 @@ namespace dlmfd
 
     CollisionParameters      parameters;
     MPI_Comm                 comm;
-    BoxWalls                 walls;
+    BoxWalls<2>                 walls;
     double                   h, mu, density_ratio, time_step;
     ContactLaw<2>            law;
     LubricationCorrection    lubrication;
-    NeighbourList            neighbours;
+    NeighbourList<2>            neighbours;
     std::map<Key, Tensor<1, 2>> springs;
     std::vector<std::array<double, 3>> contact_force; // fluid_step_force()
     std::vector<Tensor<1, 2>> moved;

@@ -53,7 +53,7 @@ namespace dlmfd
     const FlowDiscretisation<dim>        &flow() const { return *flow_solver; }
     const TemperatureDiscretisation<dim> &temperature() const { return *temperature_solver; }
     const FluidMesh<dim>         &mesh() const { return fluid_mesh; }
-    const ParticleCoupling       *particle_coupling() const { return coupling.get(); }
+    const ParticleCoupling<dim>  *particle_coupling() const { return coupling.get(); }
 
     /// Builds the mesh, DoFs and operators and sets the initial state,
     /// without stepping (run() calls it; tests may call it alone).
@@ -97,6 +97,8 @@ namespace dlmfd
     const UzawaResult *temperature_uzawa() const;
     /// Dirichlet bottom and top plates at different temperatures (Fig. 12).
     bool plate_system() const;
+    /// Periodic in every direction (statistics.csv then has the mean velocity).
+    bool fully_periodic() const;
     /// The plate system's imposed gradient (T_top - T_bottom) / H.
     double plate_gradient() const;
     /// Pe <u_y T>: the convected part of the mean vertical heat flux over
@@ -113,7 +115,7 @@ namespace dlmfd
     std::unique_ptr<FlowDiscretisation<dim>>        flow_solver;
     std::unique_ptr<TemperatureDiscretisation<dim>> temperature_solver;
 
-    std::unique_ptr<ParticleCoupling> coupling; // null without particles
+    std::unique_ptr<ParticleCoupling<dim>> coupling; // null without particles
     TrilinosWrappers::MPI::Vector     force_u, force_T;
     std::vector<int> owned_velocity, owned_temperature; // owned_entries() of the fields, for the steady residual
 
