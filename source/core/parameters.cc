@@ -144,8 +144,9 @@ namespace dlmfd
                           "Wall velocity for 'moving wall'" + vector_pattern_doc + ".");
         prm.declare_entry("temperature", "adiabatic", Patterns::Selection("dirichlet|adiabatic"),
                           "Temperature condition: dirichlet (T = wall temperature) or adiabatic.");
-        prm.declare_entry("wall temperature", "0", Patterns::Double(-max_double, max_double),
-                          "Dimensionless wall temperature for 'dirichlet'.");
+        prm.declare_entry("wall temperature", "0", Patterns::Anything(),
+                          "Dimensionless wall temperature for 'dirichlet': a number, or an expression in "
+                          "x, y (, z) that does not depend on t (e.g. the far field of an exact solution).");
         prm.leave_subsection();
       }
     prm.leave_subsection();
@@ -168,7 +169,9 @@ namespace dlmfd
         c.temperature      = prm.get("temperature") == "dirichlet" ?
                                SideCondition::Temperature::dirichlet :
                                SideCondition::Temperature::adiabatic;
-        c.wall_temperature = prm.get_double("wall temperature");
+        c.wall_temperature_expression = prm.get("wall temperature");
+        const auto value              = constant_value(c.wall_temperature_expression, 1);
+        c.wall_temperature            = value ? (*value)(0) : std::numeric_limits<double>::quiet_NaN();
         prm.leave_subsection();
       }
     prm.leave_subsection();
@@ -826,6 +829,30 @@ namespace dlmfd
           *e = "0; 0; 0";
   }
 
+  namespace
+  {
+    /// Whether the scalar expression takes other values at t > 0 than at
+    /// t = 0 at a few points (parsed already: no syntax errors here).
+    template <int dim>
+    bool depends_on_time_at_samples(const std::string &expression)
+    {
+      auto f = make_function<dim>(expression, 1, "");
+      for (const double t : {0.37, 2.9})
+        for (const double s : {0.13, 0.71})
+          {
+            Point<dim> x;
+            for (unsigned int d = 0; d < dim; ++d)
+              x[d] = s + 0.1 * d;
+            f->set_time(0.);
+            const double at_0 = f->value(x);
+            f->set_time(t);
+            if (f->value(x) != at_0)
+              return true;
+          }
+      return false;
+    }
+  } // namespace
+
   void Parameters::check(const std::string &file) const
   {
     auto fail = [&](const std::vector<std::string> &sub, const std::string &entry,
@@ -929,6 +956,19 @@ namespace dlmfd
         expression(sub, "temperature", fields->temperature, 1);
       }
     expression("sources", "momentum source", sources.momentum_source, dim);
+    for (unsigned int side = 0; side < sides_of(dim); ++side)
+      if (const auto &c = boundary.sides[side];
+          c.temperature == SideCondition::Temperature::dirichlet && !c.constant_wall_temperature())
+        {
+          const std::string sub = std::string("boundary conditions/") + side_name(side);
+          expression(sub, "wall temperature", c.wall_temperature_expression, 1);
+          // the Dirichlet values are set once: a wall temperature that changes in time would be lost
+          const bool depends_on_time = dim == 2 ? depends_on_time_at_samples<2>(c.wall_temperature_expression) :
+                                                  depends_on_time_at_samples<3>(c.wall_temperature_expression);
+          if (depends_on_time)
+            fail({"boundary conditions", side_name(side)}, "wall temperature",
+                 "must not depend on t (the Dirichlet values are set once, at the start)");
+        }
     expression("sources", "heat source", sources.heat_source, 1);
     if (discretisation == Discretisation::finite_difference && geometry.periodic_in_y)
       fail({"geometry"}, "periodic in y", "the finite-difference path is periodic in x only");

@@ -1,4 +1,5 @@
 #include <dlmfd/mesh/constraint_tools.h>
+#include <dlmfd/core/expression.h>
 #include <dlmfd/mesh/field_layout.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -71,9 +72,16 @@ namespace dlmfd
           continue;
         const SideCondition &c = boundary.sides[s];
         if (c.temperature == SideCondition::Temperature::dirichlet)
-          VectorTools::interpolate_boundary_values(dofs, static_cast<types::boundary_id>(s),
-                                                   Functions::ConstantFunction<dim>(c.wall_temperature),
-                                                   constraints);
+          {
+            const std::unique_ptr<Function<dim>> wall_temperature =
+              c.constant_wall_temperature() ?
+                std::unique_ptr<Function<dim>>(std::make_unique<Functions::ConstantFunction<dim>>(c.wall_temperature)) :
+                std::unique_ptr<Function<dim>>(make_function<dim>(c.wall_temperature_expression, 1,
+                                                                  std::string("boundary conditions/") + side_name(s) +
+                                                                    "/wall temperature"));
+            VectorTools::interpolate_boundary_values(dofs, static_cast<types::boundary_id>(s), *wall_temperature,
+                                                     constraints);
+          }
       }
     constraints.close();
   }

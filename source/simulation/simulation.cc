@@ -289,8 +289,8 @@ namespace dlmfd
     // heated through the top plate Gamma_2, the bottom plate at y = 0 (Fig. 12)
     const auto &sides = parameters.boundary.sides;
     return !parameters.geometry.periodic_in_y && sides[2].temperature == SideCondition::Temperature::dirichlet &&
-           sides[3].temperature == SideCondition::Temperature::dirichlet &&
-           sides[3].wall_temperature != sides[2].wall_temperature;
+           sides[3].temperature == SideCondition::Temperature::dirichlet && sides[2].constant_wall_temperature() &&
+           sides[3].constant_wall_temperature() && sides[3].wall_temperature != sides[2].wall_temperature;
   }
 
   template <int dim>

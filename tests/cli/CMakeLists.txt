@@ -21,6 +21,10 @@ dlmfd_cli_error_test(brownian_needs_free_particles "nanofluid.prm|particles/brow
 dlmfd_cli_error_test(impulse_needs_free_particles "brownian_particle.prm|particles/impulse|needs free particles"
   --set "particles/motion=fixed" --set "particles/impulse=0.001, 0" ${_dir}/../../prm/brownian_particle.prm)
 dlmfd_cli_error_test(bad_expression "sources/heat source|sin(x" ${_dir}/bad_expression.prm)
+dlmfd_cli_error_test(wall_temperature_in_time "boundary conditions/left/wall temperature|must not depend on t"
+  --set "boundary conditions/left/wall temperature=1 + t" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
+dlmfd_cli_error_test(bad_wall_temperature "boundary conditions/left/wall temperature|1 + "
+  --set "boundary conditions/left/wall temperature=1 + " ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(missing_file "no_such_file.prm|cannot open" ${_dir}/no_such_file.prm)
 dlmfd_cli_error_test(set_unknown_entry "--set|physics/Reynold number" --set "physics/Reynold number=3" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(set_out_of_range "--set|time/time step|-1" --set "time/time step=-1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)

@@ -141,7 +141,11 @@ namespace dlmfd
     Velocity     velocity    = Velocity::no_slip;
     Tensor<1, 3> wall_velocity; // 2D: the third component is 0
     Temperature  temperature = Temperature::adiabatic;
-    double       wall_temperature = 0.;
+    /// The wall temperature of 'dirichlet': an expression in x, y (, z),
+    /// and its value where it is a number (NaN where it is not).
+    std::string  wall_temperature_expression = "0";
+    double       wall_temperature            = 0.;
+    bool         constant_wall_temperature() const { return !std::isnan(wall_temperature); }
   };
 
   struct BoundaryParameters
