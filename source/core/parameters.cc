@@ -580,7 +580,7 @@ namespace dlmfd
                       "Particles placed at random (uniformly, not overlapping) at the start, added to "
                       "the given ones; 0: none, or as many as the area fraction asks.");
     prm.declare_entry("area fraction", "0", Patterns::Double(0., 0.7),
-                      "Area fraction of the random particles (when the number is 0).");
+                      "Area fraction (3D: volume fraction) of the random particles (when the number is 0).");
     prm.declare_entry("radius", "0.5", Patterns::Double(0.), "Radius of the random particles.");
     prm.declare_entry("minimum gap", "0", Patterns::Double(0.),
                       "Smallest gap between two random particles' surfaces, in radii.");

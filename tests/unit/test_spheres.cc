@@ -2,10 +2,12 @@
 // sphere (volume, surface, moment of inertia, to the order of the element),
 // the quaternion orientation (a steady spin turns the body by |omega| t about
 // omega, and the orientation stays a unit quaternion), the rigid motion
-// U + omega x r, and the neighbour bins in a box periodic in every direction.
+// U + omega x r, the neighbour bins in a box periodic in every direction,
+// and the random placement of spheres.
 #include <dlmfd/particles/lagrangian_mesh.h>
 #include <dlmfd/particles/neighbour_list.h>
 #include <dlmfd/particles/particle.h>
+#include <dlmfd/particles/random_configuration.h>
 
 #include <deal.II/fe/fe_values.h>
 
@@ -201,4 +203,41 @@ TEST(NeighbourList, FindsTheSamePairsAsAllPairsIn3D)
       EXPECT_EQ(found, expected) << (periodic ? "periodic" : "walls");
       EXPECT_GT(expected.size(), 20u);
     }
+}
+
+TEST(RandomSuspension, PlacesSpheresApartIn3D)
+{
+  // a volume fraction 0.2 of spheres a = 0.5 in a 6 x 5 x 4 box, periodic in
+  // x and z, walls at y = 0 and 5: apart by the minimum gap, clear of the
+  // walls by the wall gap, reproducible, and inside the box in z too
+  GeometryParameters g;
+  g.length        = 6.;
+  g.height        = 5.;
+  g.depth         = 4.;
+  g.periodic_in_x = true;
+  g.periodic_in_z = true;
+  RandomSuspensionParameters r;
+  r.area_fraction = 0.2;
+  r.radius        = 0.5;
+  r.minimum_gap   = 0.1;
+  r.wall_gap      = 0.2;
+  r.seed          = 7;
+  std::vector<ParticleDescription> a, b;
+  add_random_particles(g, r, a, 3);
+  add_random_particles(g, r, b, 3);
+  ASSERT_EQ(a.size(), static_cast<std::size_t>(std::lround(0.2 * 120 / (4. / 3. * M_PI * 0.125)))); // 46
+  double z_min = 4., z_max = 0.;
+  for (unsigned int i = 0; i < a.size(); ++i)
+    {
+      EXPECT_EQ(a[i].center, b[i].center);
+      EXPECT_GE(a[i].center[1] - 0.5, 0.2 * 0.5 - 1e-12);
+      EXPECT_LE(a[i].center[1] + 0.5, 5. - 0.2 * 0.5 + 1e-12);
+      EXPECT_GE(a[i].center[2], 0.);
+      EXPECT_LT(a[i].center[2], 4.);
+      z_min = std::min(z_min, a[i].center[2]);
+      z_max = std::max(z_max, a[i].center[2]);
+      for (unsigned int j = 0; j < i; ++j)
+        EXPECT_GE(g.separation(a[i].center, a[j].center).norm(), 1. + 0.1 * 0.5 - 1e-12);
+    }
+  EXPECT_GT(z_max - z_min, 3.); // spread over the depth, not in a plane
 }
