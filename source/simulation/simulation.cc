@@ -407,8 +407,8 @@ namespace dlmfd
               "torque_contact_x", "torque_contact_y", "torque_contact_z", "Fx_applied", "Fy_applied", "Fz_applied"};
     }
 
-    /// The columns name_x, name_y (, name_z) of a vector (prefix + x, y, z
-    /// for the forces: Fx, Fy, Fz).
+    /// The columns name_x, name_y (, name_z) of a vector, or name + x, y,
+    /// z + suffix (@p prefix_style: Fx, Fy, Fz; x, y, z for the centre).
     template <int dim>
     void add_vector(CsvRow &row, const std::string &name, const Tensor<1, dim> &v, const bool prefix_style = false,
                     const std::string &suffix = "")
@@ -416,6 +416,16 @@ namespace dlmfd
       static const char *axis[3] = {"x", "y", "z"};
       for (unsigned int d = 0; d < dim; ++d)
         row[prefix_style ? name + axis[d] + suffix : name + "_" + axis[d] + suffix] = v[d];
+    }
+    /// A rotation (angular velocity, torque): one column in 2D, name_x, _y, _z in 3D.
+    void add_rotation(CsvRow &row, const std::string &name, const double w) { row[name] = w; }
+    void add_rotation(CsvRow &row, const std::string &name, const Tensor<1, 3> &w) { add_vector(row, name, w); }
+    /// The orientation: the angle (2D) or the unit quaternion q_w, q_x, q_y, q_z (3D).
+    void add_orientation(CsvRow &row, const double angle) { row["orientation"] = angle; }
+    void add_orientation(CsvRow &row, const Quaternion &q)
+    {
+      row["q_w"] = q.w;
+      add_vector(row, "q", q.v);
     }
   } // namespace
 
@@ -727,53 +737,25 @@ namespace dlmfd
       {
         const auto          &P       = coupling->particles()[p];
         const Tensor<1, dim> applied = coupling->applied_force(step, p);
-        if constexpr (dim == 2)
-          particle_table->add_row({{"time", time},
-                                   {"step", static_cast<double>(step)},
-                                   {"particle", static_cast<double>(p)},
-                                   {"x", P.center[0]},
-                                   {"y", P.center[1]},
-                                   {"orientation", P.orientation},
-                                   {"radius", P.radius},
-                                   {"ux", P.velocity[0]},
-                                   {"uy", P.velocity[1]},
-                                   {"omega", P.angular_velocity},
-                                   {"Fx", d[p].force[0]},
-                                   {"Fy", d[p].force[1]},
-                                   {"torque", d[p].torque},
-                                   {"temperature", d[p].temperature},
-                                   {"heat", d[p].heat},
-                                   {"Nu_mean", d[p].heat / (2 * M_PI * P.radius)},
-                                   {"uzawa_it", static_cast<double>(coupling->rigidity().last().iterations)},
-                                   {"shifted", coupling->shifted_distance()},
-                                   {"Fx_contact", d[p].contact_force[0]},
-                                   {"Fy_contact", d[p].contact_force[1]},
-                                   {"torque_contact", d[p].contact_torque},
-                                   {"Fx_applied", applied[0]},
-                                   {"Fy_applied", applied[1]}});
-        else
-          {
-            CsvRow row = {{"time", time}, {"step", static_cast<double>(step)}, {"particle", static_cast<double>(p)}};
-            add_vector<3>(row, "", P.center, true);
-            row.insert({{"q_w", P.orientation.w},
-                                   {"q_x", P.orientation.v[0]},
-                                   {"q_y", P.orientation.v[1]},
-                                   {"q_z", P.orientation.v[2]},
-                                   {"radius", P.radius}});
-            add_vector<3>(row, "u", P.velocity, true);
-            add_vector<3>(row, "omega", P.angular_velocity);
-            add_vector<3>(row, "F", d[p].force, true);
-            add_vector<3>(row, "torque", d[p].torque);
-            row.insert({{"temperature", d[p].temperature},
-                                   {"heat", d[p].heat},
-                                   {"Nu_mean", d[p].heat / P.surface()},
-                                   {"uzawa_it", static_cast<double>(coupling->rigidity().last().iterations)},
-                                   {"shifted", coupling->shifted_distance()}});
-            add_vector<3>(row, "F", d[p].contact_force, true, "_contact");
-            add_vector<3>(row, "torque_contact", d[p].contact_torque);
-            add_vector<3>(row, "F", applied, true, "_applied");
-            particle_table->add_row(row);
-          }
+        CsvRow               row     = {{"time", time},
+                                        {"step", static_cast<double>(step)},
+                                        {"particle", static_cast<double>(p)},
+                                        {"radius", P.radius},
+                                        {"temperature", d[p].temperature},
+                                        {"heat", d[p].heat},
+                                        {"Nu_mean", d[p].heat / P.surface()},
+                                        {"uzawa_it", static_cast<double>(coupling->rigidity().last().iterations)},
+                                        {"shifted", coupling->shifted_distance()}};
+        add_vector(row, "", P.center, true);
+        add_orientation(row, P.orientation);
+        add_vector(row, "u", P.velocity, true);
+        add_rotation(row, "omega", P.angular_velocity);
+        add_vector(row, "F", d[p].force, true);
+        add_rotation(row, "torque", d[p].torque);
+        add_vector(row, "F", d[p].contact_force, true, "_contact");
+        add_rotation(row, "torque_contact", d[p].contact_torque);
+        add_vector(row, "F", applied, true, "_applied");
+        particle_table->add_row(row);
       }
   }
 
