@@ -912,8 +912,9 @@ namespace dlmfd
             if (particles.collisions.model != CollisionParameters::Model::none)
               fail({"particles", "collisions"}, "collision model",
                    "the collision forces are 2D so far; in 3D set collision model = none (overlaps stop the run)");
-            if (particles.brownian.model != BrownianParameters::Model::none)
-              fail({"particles", "brownian motion"}, "brownian model", "Brownian motion is 2D so far; in 3D use none");
+            if (particles.brownian.model == BrownianParameters::Model::fluctuating_hydrodynamics)
+              fail({"particles", "brownian motion"}, "brownian model",
+                   "fluctuating hydrodynamics with particles is 2D so far; in 3D use particle force or none");
           }
       }
     else

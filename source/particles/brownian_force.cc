@@ -14,18 +14,29 @@ namespace dlmfd
     , density_ratio(density_ratio)
   {}
 
-  Tensor<1, 2> BrownianForce::force(const std::uint64_t step, const std::uint64_t particle, const double area,
-                                    const double dt) const
+  template <int dim>
+  Tensor<1, dim> BrownianForce::force(const std::uint64_t step, const std::uint64_t particle, const double volume,
+                                      const double dt) const
   {
     // (86) with xi = K eta = K/Re; k_B T of (87) is rho_r S_p unless given
-    const double k_B_T = thermal_energy > 0. ? thermal_energy : density_ratio * area;
-    return std::sqrt(2. * k_B_T * friction / dt) * gaussian(seed, step, particle);
+    const double k_B_T = thermal_energy > 0. ? thermal_energy : density_ratio * volume;
+    return std::sqrt(2. * k_B_T * friction / dt) * gaussian<dim>(seed, step, particle);
   }
 
-  Tensor<1, 2> BrownianForce::gaussian(const std::uint32_t seed, const std::uint64_t step, const std::uint64_t particle)
+  template <int dim>
+  Tensor<1, dim> BrownianForce::gaussian(const std::uint32_t seed, const std::uint64_t step, const std::uint64_t particle)
   {
-    return counter_gaussian_pair(seed, particle_force_stream, step, particle);
+    const Tensor<1, 2> pair = counter_gaussian_pair(seed, particle_force_stream, step, particle);
+    if constexpr (dim == 2)
+      return pair;
+    else
+      return Tensor<1, 3>({pair[0], pair[1], counter_gaussian_pair(seed, particle_force_stream_z, step, particle)[0]});
   }
+
+  template Tensor<1, 2> BrownianForce::force(std::uint64_t, std::uint64_t, double, double) const;
+  template Tensor<1, 3> BrownianForce::force(std::uint64_t, std::uint64_t, double, double) const;
+  template Tensor<1, 2> BrownianForce::gaussian(std::uint32_t, std::uint64_t, std::uint64_t);
+  template Tensor<1, 3> BrownianForce::gaussian(std::uint32_t, std::uint64_t, std::uint64_t);
 
   Tensor<1, 2> counter_gaussian_pair(const std::uint32_t seed, const std::uint32_t stream, const std::uint64_t a,
                                      const std::uint64_t b)

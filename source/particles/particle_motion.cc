@@ -75,11 +75,7 @@ namespace dlmfd
     linear_acceleration.assign(state.size(), Tensor<1, dim>());
     rotational_acceleration.assign(state.size(), AngularVector<dim>());
     if (parameters.particles.brownian.model == BrownianParameters::Model::particle_force)
-      {
-        // (Parameters::check stops a 3D case with it)
-        AssertThrow(dim == 2, ExcMessage("the Brownian particle force is 2D"));
-        brownian.emplace(parameters.particles.brownian, parameters.physics.reynolds, parameters.particles.density_ratio);
-      }
+      brownian.emplace(parameters.particles.brownian, parameters.physics.reynolds, parameters.particles.density_ratio);
   }
 
   template <int dim>
@@ -121,10 +117,7 @@ namespace dlmfd
   template <int dim>
   Tensor<1, dim> ParticleMotion<dim>::applied_force(const unsigned int step, const unsigned int p, const double dt) const
   {
-    Tensor<1, dim> F;
-    if constexpr (dim == 2)
-      if (brownian)
-        F = brownian->force(step, p, state[p].volume(), dt);
+    Tensor<1, dim> F = brownian ? brownian->force<dim>(step, p, state[p].volume(), dt) : Tensor<1, dim>();
     if (step == 1)
       F += to_dim<dim>(parameters.particles.impulse) / dt; // the impulse P at t = 0, as a force over the first step
     return F;

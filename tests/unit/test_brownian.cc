@@ -85,3 +85,46 @@ TEST(BrownianForce, GivenThermalEnergyOfEquation86)
   for (unsigned int c = 0; c < 2; ++c)
     EXPECT_NEAR(F[c], expected * psi[c], 1e-14 * expected);
 }
+
+// In 3D: the first two components are the 2D pair of the same key (a 2D and
+// a 3D run draw the same x and y), the third comes from its own stream and
+// is a standard normal independent of them; the scale of (88) takes the
+// sphere's volume as S_p.
+TEST(BrownianForce, ThirdComponentIn3D)
+{
+  const unsigned int n_particles = 400, n_steps = 500;
+  const double       n           = n_particles * n_steps;
+  double             m1 = 0, m2 = 0, m4 = 0, xz = 0, yz = 0, lag_step = 0;
+  for (unsigned int s = 1; s <= n_steps; ++s)
+    for (unsigned int p = 0; p < n_particles; ++p)
+      {
+        const Tensor<1, 3> g    = BrownianForce::gaussian<3>(1, s, p);
+        const Tensor<1, 2> pair = BrownianForce::gaussian<2>(1, s, p);
+        ASSERT_EQ(g[0], pair[0]);
+        ASSERT_EQ(g[1], pair[1]);
+        m1 += g[2];
+        m2 += g[2] * g[2];
+        m4 += std::pow(g[2], 4);
+        xz += g[0] * g[2];
+        yz += g[1] * g[2];
+        lag_step += g[2] * BrownianForce::gaussian<3>(1, s + 1, p)[2];
+      }
+  EXPECT_NEAR(m1 / n, 0., 4. / std::sqrt(n));
+  EXPECT_NEAR(m2 / n, 1., 4. * std::sqrt(2. / n));
+  EXPECT_NEAR(m4 / n, 3., 4. * std::sqrt(96. / n));
+  EXPECT_NEAR(xz / n, 0., 4. / std::sqrt(n));
+  EXPECT_NEAR(yz / n, 0., 4. / std::sqrt(n));
+  EXPECT_NEAR(lag_step / n, 0., 4. / std::sqrt(n));
+
+  BrownianParameters parameters;
+  parameters.model             = BrownianParameters::Model::particle_force;
+  parameters.friction_constant = 6.;
+  parameters.seed              = 3;
+  const double        Re = 0.2, rho_r = 1.01, volume = M_PI / 6., dt = 5e-4; // a sphere d = 1
+  const BrownianForce brownian(parameters, Re, rho_r);
+  const double        expected = std::sqrt(2. * rho_r * volume * 6. / (Re * dt));
+  const Tensor<1, 3>  F        = brownian.force<3>(17, 2, volume, dt);
+  const Tensor<1, 3>  psi      = BrownianForce::gaussian<3>(3, 17, 2);
+  for (unsigned int c = 0; c < 3; ++c)
+    EXPECT_NEAR(F[c], expected * psi[c], 1e-14 * expected);
+}

@@ -34,6 +34,7 @@ namespace dlmfd
   /// keeps apart the numbers of different uses with the same seed.
   Tensor<1, 2> counter_gaussian_pair(std::uint32_t seed, std::uint32_t stream, std::uint64_t a, std::uint64_t b);
   constexpr std::uint32_t particle_force_stream = 0x42726f77u; // "Brow": (step, particle)
+  constexpr std::uint32_t particle_force_stream_z = 0x42726f7au; // "Broz": (step, particle), the third component
   constexpr std::uint32_t fluctuation_stream    = 0x466c7563u; // "Fluc": (step, cell << 8 | pair)
 
   class BrownianForce
@@ -41,11 +42,15 @@ namespace dlmfd
   public:
     BrownianForce(const BrownianParameters &parameters, double reynolds, double density_ratio);
 
-    /// F^B (88) on particle @p particle of area @p area in step @p step of length @p dt.
-    Tensor<1, 2> force(std::uint64_t step, std::uint64_t particle, double area, double dt) const;
+    /// F^B (88) on particle @p particle of area (2D) or volume (3D) @p
+    /// volume in step @p step of length @p dt.
+    template <int dim = 2>
+    Tensor<1, dim> force(std::uint64_t step, std::uint64_t particle, double volume, double dt) const;
 
-    /// The standard Gaussian pair Psi of (seed, step, particle).
-    static Tensor<1, 2> gaussian(std::uint32_t seed, std::uint64_t step, std::uint64_t particle);
+    /// The standard Gaussians Psi of (seed, step, particle): in 3D the 2D
+    /// pair and a third from its own stream.
+    template <int dim = 2>
+    static Tensor<1, dim> gaussian(std::uint32_t seed, std::uint64_t step, std::uint64_t particle);
 
   private:
     std::uint32_t seed;

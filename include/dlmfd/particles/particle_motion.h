@@ -82,6 +82,6 @@ namespace dlmfd
     std::vector<AngularVector<dim>> old_angular_velocity;
     std::vector<Tensor<1, dim>>     linear_acceleration;
     std::vector<AngularVector<dim>> rotational_acceleration;
-    std::optional<BrownianForce> brownian; // the paper's random force, if on (2D)
+    std::optional<BrownianForce> brownian; // the paper's random force, if on
   };
 } // namespace dlmfd
