@@ -957,9 +957,9 @@ namespace dlmfd
         expression(sub, "temperature", fields->temperature, 1);
       }
     expression("sources", "momentum source", sources.momentum_source, dim);
-    for (unsigned int side = 0; side < sides_of(dim); ++side)
-      if (const auto &c = boundary.sides[side];
-          c.temperature == SideCondition::Temperature::dirichlet && !c.constant_wall_temperature())
+    // (every side's, also where the condition is adiabatic: a typo is reported, not kept)
+    for (unsigned int side = 0; side < max_sides; ++side)
+      if (const auto &c = boundary.sides[side]; !c.constant_wall_temperature())
         {
           const std::string sub = std::string("boundary conditions/") + side_name(side);
           expression(sub, "wall temperature", c.wall_temperature_expression, 1);

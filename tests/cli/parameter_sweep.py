@@ -33,6 +33,8 @@ BAD_FREE_TEXT = {
     "output/output directory": ["", "/proc/dlmfd_sweep"],
     "particles/collisions/lubrication calibration table": ["no_such_table.csv", "/proc"],
 }
+for side in ("left", "right", "bottom", "top", "front", "back"):
+    BAD_FREE_TEXT[f"boundary conditions/{side}/wall temperature"] = ["1 +", "1; 2", "", "1 + t"]
 # free-text entries whose empty value is allowed (and what it means)
 EMPTY_ALLOWED = {"particles/particles": "no particles", "particles/particle file": "no file",
                  "particles/collisions/lubrication calibration table": "the compiled-in table"}
