@@ -1114,7 +1114,7 @@ namespace dlmfd
     particles << std::hexfloat;
     for (const auto &d : p.particles.particles)
       {
-        // (2D: the components of the 2D description only, as before the third was stored)
+        // (2D: the two components a 2D case gives, so that its CRC does not see the zero third)
         for (unsigned int k = 0; k < p.dimension; ++k)
           particles << (k > 0 ? " " : "") << d.center[k];
         particles << ' ' << d.radius << ' ';

@@ -233,18 +233,7 @@ TEST(NeighbourList, FindsTheSamePairsAsAllPairs)
       std::uniform_real_distribution<double> x(0.3, 9.7), y(0.3, 5.7), a(0.1, 0.3);
       for (unsigned int k = 0; k < 300; ++k)
         particles.push_back(particle(x(random), y(random), a(random), 0., 0.));
-      NeighbourList<2> list(g);
-      const double  reach = 0.1;
-      list.update(particles, reach);
-      std::vector<std::pair<unsigned int, unsigned int>> expected, found;
-      for (unsigned int p = 0; p < particles.size(); ++p)
-        for (unsigned int q = p + 1; q < particles.size(); ++q)
-          if (g.separation(particles[p].center, particles[q].center).norm() - particles[p].radius -
-                particles[q].radius <
-              reach)
-            expected.emplace_back(p, q);
-      for (const auto &pair : list.pairs())
-        found.emplace_back(pair.p, pair.q);
+      const auto [found, expected] = dlmfd_unit::neighbour_and_all_pairs(g, particles, 0.1);
       EXPECT_EQ(found, expected) << (periodic ? "periodic" : "walls");
       EXPECT_GT(expected.size(), 50u);
     }

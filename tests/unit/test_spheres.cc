@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_particle.h"
+
 #include <cmath>
 #include <random>
 
@@ -188,18 +190,7 @@ TEST(NeighbourList, FindsTheSamePairsAsAllPairsIn3D)
           const double X = x(random), Y = y(random), Z = z(random);
           particles.push_back(sphere(Point<3>(X, Y, Z), a(random)));
         }
-      NeighbourList<3> list(g);
-      const double     reach = 0.1;
-      list.update(particles, reach);
-      std::vector<std::pair<unsigned int, unsigned int>> expected, found;
-      for (unsigned int p = 0; p < particles.size(); ++p)
-        for (unsigned int q = p + 1; q < particles.size(); ++q)
-          if (g.separation(particles[p].center, particles[q].center).norm() - particles[p].radius -
-                particles[q].radius <
-              reach)
-            expected.emplace_back(p, q);
-      for (const auto &pair : list.pairs())
-        found.emplace_back(pair.p, pair.q);
+      const auto [found, expected] = dlmfd_unit::neighbour_and_all_pairs(g, particles, 0.1);
       EXPECT_EQ(found, expected) << (periodic ? "periodic" : "walls");
       EXPECT_GT(expected.size(), 20u);
     }
