@@ -909,9 +909,11 @@ namespace dlmfd
             if (particles.thermal == ParticleParameters::ThermalCondition::solid_temperature)
               fail({"particles"}, "temperature condition",
                    "the solid temperature is 2D so far; in 3D use fixed surface temperature or none");
-            if (particles.collisions.model != CollisionParameters::Model::none)
+            if (particles.collisions.model != CollisionParameters::Model::none &&
+                particles.collisions.model != CollisionParameters::Model::soft_contact)
               fail({"particles", "collisions"}, "collision model",
-                   "the collision forces are 2D so far; in 3D set collision model = none (overlaps stop the run)");
+                   "the paper's lubrication and repulsive forces are the cylinder forms of 2D; in 3D use soft "
+                   "contact (or none)");
             if (particles.brownian.model == BrownianParameters::Model::fluctuating_hydrodynamics)
               fail({"particles", "brownian motion"}, "brownian model",
                    "fluctuating hydrodynamics with particles is 2D so far; in 3D use particle force or none");

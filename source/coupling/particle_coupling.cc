@@ -35,14 +35,11 @@ namespace dlmfd
     , motion(parameters, mesh.cell_size())
     , state(motion.particles())
     , locator(mesh)
-    , neighbours(parameters.geometry)
-    , walls(parameters)
     , comm(mesh.communicator())
   {
     const auto                   &pp            = parameters.particles;
     const MultiplierSupport<dim> *rigid_support = nullptr;
-    if constexpr (dim == 2)
-      collisions = std::make_unique<CollisionModel>(parameters, mesh.cell_size(), mesh.communicator());
+    collisions = std::make_unique<CollisionModel<dim>>(parameters, mesh.cell_size(), mesh.communicator());
     if (pp.rigidity_multiplier == ParticleParameters::RigidityMultiplier::disk_mesh)
       {
         disk          = std::make_unique<LagrangianMesh<dim, dim>>(state, pp, mesh.cell_size(), dim);
@@ -83,9 +80,8 @@ namespace dlmfd
       }
 
     // collisions act between free particles only
-    if constexpr (dim == 2)
-      if (free_motion())
-        collisions->check_particles(state);
+    if (free_motion())
+      collisions->check_particles(state);
     update_geometry();
   }
 
@@ -157,8 +153,7 @@ namespace dlmfd
       {
         rigid->enforce(rigid_target, dt, time);
         // the short-range forces the given motion meets (diagnostics only)
-        if constexpr (dim == 2)
-          collisions->evaluate(state);
+        collisions->evaluate(state);
         return;
       }
     // (52) for every free particle: K (V^{n+1} - V^n)/dt = F - R^T lambda^{n+1}
@@ -211,19 +206,17 @@ namespace dlmfd
     rigid_motions.apply_transpose(rigid->multiplier(), R_lambda);
     motion.particle_equations(step, dt, R_lambda, T_integral, T_moment, bodies.mass_over_dt, bodies.rhs);
     // soft contact: the last step's contact force (none before the first step)
-    if (const auto *contact = collisions ? collisions->fluid_step_force() : nullptr;
-        contact && contact->size() == state.size())
+    if (const auto *contact = collisions->fluid_step_force(); contact && contact->size() == state.size())
       for (unsigned int p = 0; p < state.size(); ++p)
-        for (unsigned int k = 0; k < 3; ++k)
-          bodies.rhs(3 * p + k) += (*contact)[p][k];
+        for (unsigned int k = 0; k < n_rigid_modes(dim); ++k)
+          bodies.rhs(n_rigid_modes(dim) * p + k) += (*contact)[p][k];
     rigid->enforce(Vector<double>(rigid_target.size()), dt, time, &bodies);
     motion.set_velocities(bodies.velocity, dt);
     // (72): U^{n+1} from U* with the lubrication and repulsive forces
-    if constexpr (dim == 2)
-      {
-        const ProfileScope scope("particles: collision sub-step (72)");
-        collisions->step(state, motion.old_velocities(), motion.old_angular_velocities(), dt);
-      }
+    {
+      const ProfileScope scope("particles: collision sub-step (72)");
+      collisions->step(state, motion.old_velocities(), motion.old_angular_velocities(), dt);
+    }
   }
 
   template <int dim>
@@ -234,19 +227,11 @@ namespace dlmfd
     {
       const ProfileScope scope("particles: move, overlap check");
       // free particles move as the collision sub-steps integrated them (soft contact), else by (52)
-      if constexpr (dim == 2)
-        {
-          if (free_motion())
-            motion.move(dt, time, collisions->displacement(), collisions->rotation());
-          else
-            motion.move(dt, time);
-          collisions->check_overlap(state, time, free_motion());
-        }
+      if (free_motion())
+        motion.move(dt, time, collisions->displacement(), collisions->rotation());
       else
-        {
-          motion.move(dt, time);
-          check_overlaps(state, neighbours, walls, 0., "collision model = none", time);
-        }
+        motion.move(dt, time);
+      collisions->check_overlap(state, time, free_motion());
     }
     update_positions();
   }
@@ -317,8 +302,7 @@ namespace dlmfd
   void ParticleCoupling<dim>::save(StateWriter &out) const
   {
     motion.save(out);
-    if (collisions)
-      collisions->save(out);
+    collisions->save(out);
     rigid->save(out);
     if (thermal)
       thermal->save(out);
@@ -334,8 +318,7 @@ namespace dlmfd
   void ParticleCoupling<dim>::load(StateReader &in)
   {
     motion.load(in);
-    if (collisions)
-      collisions->load(in);
+    collisions->load(in);
     rigid->load(in);
     if (thermal)
       thermal->load(in);
@@ -351,10 +334,7 @@ namespace dlmfd
   template <int dim>
   std::vector<typename ParticleCoupling<dim>::Diagnostics> ParticleCoupling<dim>::diagnostics() const
   {
-    std::vector<std::array<double, n_rigid_modes(dim)>> contact_forces;
-    if constexpr (dim == 2)
-      contact_forces = collisions->last_force();
-    return particle_diagnostics(motion, *rigid, torque_weights, contact_forces, thermal.get(), solid.get(),
+    return particle_diagnostics(motion, *rigid, torque_weights, collisions->last_force(), thermal.get(), solid.get(),
                                 parameters.physics.peclet);
   }
 

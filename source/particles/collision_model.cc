@@ -24,100 +24,18 @@ namespace dlmfd
       return 3. * std::sqrt(2.) * M_PI * mu * std::pow(R / g, 1.5);
     }
     double shear(const double R, const double g, const double mu) { return M_PI * mu * std::sqrt(2. * R / g); }
-
-    /// The lubrication force on (p, q) for the velocities V (U_x, U_y,
-    /// omega of p, then of q), with the squeeze and shear coefficients c_n
-    /// and c_s. Thin-gap theory in the frame of the contact point c: with
-    /// the moment arms l_p, l_q from the centres to c (l_p + l_q the centre
-    /// distance, so that the torques balance the moment of the pair forces
-    /// exactly), c moves tangentially with v_c = (l_q V_p.t + l_p V_q.t)/(l_p + l_q);
-    /// with the surface velocities u_1 (of p) and u_2 (of q) in that frame,
-    ///   F_q.t = c_s [(l_p - l_q)/(l_p + l_q) (u_1 + u_2) + u_1 - u_2],  F_p.t = -F_q.t,
-    ///   T_q = -2 l_q c_s u_2,  T_p = 2 l_p c_s u_1,
-    ///   F_q.n = -c_n (V_q - V_p).n,  F_p.n = -F_q.n
-    /// (doc/method.md). A wall is p with l_p = infinity: then v_c = V_q.t,
-    /// the bracket is 2 u_1, and T_p is not needed.
-    std::array<double, 6> lubrication_force(const double l_p, const double l_q, const Tensor<1, 2> &n,
-                                            const double c_n, const double c_s, const std::array<double, 6> &V)
-    {
-      const bool         wall = !std::isfinite(l_p);
-      const Tensor<1, 2> t({n[1], -n[0]});
-      const Tensor<1, 2> U_p({V[0], V[1]}), U_q({V[3], V[4]});
-      const double       w_p = V[2], w_q = V[5];
-      const double       v_c = wall ? U_q * t : (l_q * (U_p * t) + l_p * (U_q * t)) / (l_p + l_q);
-      // surface velocities at c: p's (at X_p + l_p n) is U_p - l_p w_p t, q's (at X_q - l_q n) is U_q + l_q w_q t
-      const double u_1 = U_p * t - (wall ? 0. : l_p * w_p) - v_c;
-      const double u_2 = U_q * t + l_q * w_q - v_c;
-      const double asymmetry = wall ? 1. : (l_p - l_q) / (l_p + l_q);
-      const double F_t       = c_s * (asymmetry * (u_1 + u_2) + u_1 - u_2);
-      const double F_n       = -c_n * ((U_q - U_p) * n);
-      const Tensor<1, 2> F_q = F_t * t + F_n * n;
-      return {{-F_q[0], -F_q[1], wall ? 0. : 2. * l_p * c_s * u_1, F_q[0], F_q[1], -2. * l_q * c_s * u_2}};
-    }
   } // namespace
 
-  CollisionModel::CollisionModel(const Parameters &p, const double h, const MPI_Comm comm)
+  PaperCollisionForces::PaperCollisionForces(const Parameters &p, const double h)
     : parameters(p.particles.collisions)
     , walls(p)
     , mu(1. / p.physics.reynolds)
     , h(h)
     , density_ratio(p.particles.density_ratio)
     , neighbours(p.geometry)
-  {
-    if (parameters.model == CollisionParameters::Model::soft_contact)
-      soft = std::make_unique<SoftContact>(p, h, comm);
-  }
+  {}
 
-  CollisionModel::~CollisionModel() = default;
-
-  void CollisionModel::check_particles(const std::vector<Particle<2>> &particles) const
-  {
-    if (soft)
-      soft->check_particles(particles);
-  }
-
-  const std::vector<Tensor<1, 2>> *CollisionModel::displacement() const
-  {
-    return soft ? &soft->displacement() : nullptr;
-  }
-
-  const std::vector<double> *CollisionModel::rotation() const { return soft ? &soft->rotation() : nullptr; }
-
-  const std::vector<std::array<double, 3>> *CollisionModel::fluid_step_force() const
-  {
-    return soft ? &soft->fluid_step_force() : nullptr;
-  }
-
-  void CollisionModel::save(StateWriter &out) const
-  {
-    if (soft)
-      soft->save(out);
-  }
-
-  void CollisionModel::load(StateReader &in)
-  {
-    if (soft)
-      soft->load(in);
-  }
-
-  FullMatrix<double> CollisionModel::thin_gap_resistance(const double l_p, const double l_q, const Tensor<1, 2> &n,
-                                                         const double c_n, const double c_s)
-  {
-    const bool         wall = !std::isfinite(l_p);
-    const unsigned int m    = wall ? 3 : 6, first = wall ? 3 : 0;
-    FullMatrix<double> R(m, m);
-    for (unsigned int j = 0; j < m; ++j)
-      {
-        std::array<double, 6> V{};
-        V[first + j] = 1.;
-        const auto F = lubrication_force(l_p, l_q, n, c_n, c_s, V);
-        for (unsigned int i = 0; i < m; ++i)
-          R(i, j) = -F[first + i];
-      }
-    return R;
-  }
-
-  FullMatrix<double> CollisionModel::pair_resistance(const double a_p, const double a_q, const Tensor<1, 2> &n,
+  FullMatrix<double> PaperCollisionForces::pair_resistance(const double a_p, const double a_q, const Tensor<1, 2> &n,
                                                      const double gap, const double r_0, const double mu)
   {
     if (!(gap < r_0))
@@ -127,20 +45,20 @@ namespace dlmfd
     const double c_s = shear(Rr, gap, mu) - shear(Rr, r_0, mu);
     // the contact point divides the centre distance a_p + a_q + gap as the radii
     const double stretch = 1. + gap / (a_p + a_q);
-    return thin_gap_resistance(stretch * a_p, stretch * a_q, n, c_n, c_s);
+    return thin_gap_resistance<2>(stretch * a_p, stretch * a_q, n, c_n, c_s);
   }
 
-  FullMatrix<double> CollisionModel::wall_resistance(const double a, const Tensor<1, 2> &n, const double gap,
+  FullMatrix<double> PaperCollisionForces::wall_resistance(const double a, const Tensor<1, 2> &n, const double gap,
                                                      const double r_0, const double mu)
   {
     if (!(gap < r_0))
       return FullMatrix<double>(3, 3);
     const double c_n = squeeze(a, gap, mu) - squeeze(a, r_0, mu);
     const double c_s = shear(a, gap, mu) - shear(a, r_0, mu);
-    return thin_gap_resistance(std::numeric_limits<double>::infinity(), a, n, c_n, c_s);
+    return thin_gap_resistance<2>(std::numeric_limits<double>::infinity(), a, n, c_n, c_s);
   }
 
-  std::pair<double, double> CollisionModel::repulsive_force(const double gap, const double a, const double F_0,
+  std::pair<double, double> PaperCollisionForces::repulsive_force(const double gap, const double a, const double F_0,
                                                             const double range)
   {
     const double tau = 1. / range, e = gap / a;
@@ -152,14 +70,14 @@ namespace dlmfd
     return {F_0 * tau * E / one_minus, -F_0 * tau * tau * E / (one_minus * one_minus) / a};
   }
 
-  std::pair<double, double> CollisionModel::artificial_force(const double gap, const double rho, const double epsilon)
+  std::pair<double, double> PaperCollisionForces::artificial_force(const double gap, const double rho, const double epsilon)
   {
     if (!(gap < rho))
       return {0., 0.};
     return {(rho - gap) * (rho - gap) / epsilon, -2. * (rho - gap) / epsilon};
   }
 
-  std::pair<double, double> CollisionModel::normal_force(const double gap, const double a, const bool wall) const
+  std::pair<double, double> PaperCollisionForces::normal_force(const double gap, const double a, const bool wall) const
   {
     using Model = CollisionParameters::Model;
     if (parameters.model == Model::lubrication)
@@ -178,7 +96,7 @@ namespace dlmfd
     return {0., 0.};
   }
 
-  std::vector<CollisionModel::Contact> CollisionModel::find_contacts(const std::vector<Particle<2>> &particles)
+  std::vector<PaperCollisionForces::Contact> PaperCollisionForces::find_contacts(const std::vector<Particle<2>> &particles)
   {
     using Model = CollisionParameters::Model;
     double a_max = 0.;
@@ -210,8 +128,8 @@ namespace dlmfd
     return contacts;
   }
 
-  std::vector<CollisionModel::ContactTerms>
-  CollisionModel::contact_terms(const std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
+  std::vector<PaperCollisionForces::ContactTerms>
+  PaperCollisionForces::contact_terms(const std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
                                 const double dt)
   {
     using Model        = CollisionParameters::Model;
@@ -273,24 +191,12 @@ namespace dlmfd
     return terms;
   }
 
-  void CollisionModel::evaluate(const std::vector<Particle<2>> &particles)
+  unsigned int PaperCollisionForces::evaluate(const std::vector<Particle<2>> &particles, std::vector<ModeForce> &force)
   {
-    const unsigned int N = particles.size();
-    force.assign(N, {{0., 0., 0.}});
-    n_contacts = 0;
-    if (!enabled() || N == 0)
-      return;
-    if (soft)
-      {
-        soft->evaluate(particles, force);
-        n_contacts = soft->last_contacts();
-        return;
-      }
     std::vector<Tensor<1, 2>> velocity;
     for (const auto &P : particles)
       velocity.push_back(P.velocity);
     const auto terms = contact_terms(particles, velocity, 0.);
-    n_contacts       = terms.size();
     for (const auto &t : terms)
       for (unsigned int r = 0; r < t.n_dofs; ++r)
         {
@@ -303,26 +209,17 @@ namespace dlmfd
             }
           force[t.dofs[r] / 3][t.dofs[r] % 3] += F;
         }
+    return terms.size();
   }
 
-  void CollisionModel::step(std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
-                            const std::vector<double> &old_angular_velocity, const double dt)
+  unsigned int PaperCollisionForces::step(std::vector<Particle<2>> &particles,
+                                          const std::vector<Tensor<1, 2>> &old_velocity, const double dt,
+                                          std::vector<ModeForce> &force)
   {
     const unsigned int N = particles.size();
-    force.assign(N, {{0., 0., 0.}});
-    n_contacts = 0;
-    if (!enabled() || N == 0)
-      return;
-    if (soft)
-      {
-        soft->step(particles, old_velocity, old_angular_velocity, dt, force);
-        n_contacts = soft->last_contacts();
-        return;
-      }
     const auto terms = contact_terms(particles, old_velocity, dt);
-    n_contacts       = terms.size();
     if (terms.empty())
-      return;
+      return 0;
 
     // (M/dt + sum R) U^{n+1} = M U*/dt + sum f
     DynamicSparsityPattern dsp(3 * N, 3 * N);
@@ -368,9 +265,106 @@ namespace dlmfd
         P.velocity         = U_new;
         P.angular_velocity = U(3 * p + 2);
       }
+    return terms.size();
   }
 
-  void CollisionModel::check_overlap(const std::vector<Particle<2>> &particles, const double time, const bool forces_act)
+  template <int dim>
+  CollisionModel<dim>::CollisionModel(const Parameters &p, const double h, const MPI_Comm comm)
+    : parameters(p.particles.collisions)
+    , walls(p)
+    , neighbours(p.geometry)
+  {
+    using Model = CollisionParameters::Model;
+    if (parameters.model == Model::soft_contact)
+      soft = std::make_unique<SoftContact<dim>>(p, h, comm);
+    else if (parameters.model != Model::none)
+      {
+        if constexpr (dim == 2)
+          paper = std::make_unique<PaperCollisionForces>(p, h);
+        AssertThrow(paper, ExcMessage("the paper's collision models are 2D")); // (Parameters::check)
+      }
+  }
+
+  template <int dim>
+  CollisionModel<dim>::~CollisionModel() = default;
+
+  template <int dim>
+  void CollisionModel<dim>::check_particles(const std::vector<Particle<dim>> &particles) const
+  {
+    if (soft)
+      soft->check_particles(particles);
+  }
+
+  template <int dim>
+  const std::vector<Tensor<1, dim>> *CollisionModel<dim>::displacement() const
+  {
+    return soft ? &soft->displacement() : nullptr;
+  }
+
+  template <int dim>
+  const std::vector<AngularVector<dim>> *CollisionModel<dim>::rotation() const
+  {
+    return soft ? &soft->rotation() : nullptr;
+  }
+
+  template <int dim>
+  const std::vector<typename CollisionModel<dim>::ModeForce> *CollisionModel<dim>::fluid_step_force() const
+  {
+    return soft ? &soft->fluid_step_force() : nullptr;
+  }
+
+  template <int dim>
+  void CollisionModel<dim>::save(StateWriter &out) const
+  {
+    if (soft)
+      soft->save(out);
+  }
+
+  template <int dim>
+  void CollisionModel<dim>::load(StateReader &in)
+  {
+    if (soft)
+      soft->load(in);
+  }
+
+  template <int dim>
+  void CollisionModel<dim>::evaluate(const std::vector<Particle<dim>> &particles)
+  {
+    const unsigned int N = particles.size();
+    force.assign(N, ModeForce{});
+    n_contacts = 0;
+    if (!enabled() || N == 0)
+      return;
+    if (soft)
+      {
+        soft->evaluate(particles, force);
+        n_contacts = soft->last_contacts();
+      }
+    else if constexpr (dim == 2)
+      n_contacts = paper->evaluate(particles, force);
+  }
+
+  template <int dim>
+  void CollisionModel<dim>::step(std::vector<Particle<dim>> &particles, const std::vector<Tensor<1, dim>> &old_velocity,
+                                 const std::vector<AngularVector<dim>> &old_angular_velocity, const double dt)
+  {
+    const unsigned int N = particles.size();
+    force.assign(N, ModeForce{});
+    n_contacts = 0;
+    if (!enabled() || N == 0)
+      return;
+    if (soft)
+      {
+        soft->step(particles, old_velocity, old_angular_velocity, dt, force);
+        n_contacts = soft->last_contacts();
+      }
+    else if constexpr (dim == 2)
+      n_contacts = paper->step(particles, old_velocity, dt, force);
+  }
+
+  template <int dim>
+  void CollisionModel<dim>::check_overlap(const std::vector<Particle<dim>> &particles, const double time,
+                                          const bool forces_act)
   {
     const bool   acting = enabled() && forces_act;
     const double limit  = !acting ? 0. : soft ? parameters.contact_overlap_limit : parameters.overlap_limit;
@@ -380,4 +374,7 @@ namespace dlmfd
                                    "beyond the overlap limit: collision model = soft contact resolves such contacts";
     check_overlaps(particles, neighbours, walls, limit, why, time);
   }
+
+  template class CollisionModel<2>;
+  template class CollisionModel<3>;
 } // namespace dlmfd

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace dlmfd
@@ -130,7 +131,11 @@ namespace dlmfd
   std::pair<double, double> ResolvedResistance::radii(const std::string &geometry) const
   {
     const auto g = curves.find(geometry);
-    AssertThrow(g != curves.end(), ExcMessage("no resolved lubrication curve <" + geometry + ">"));
+    if (g == curves.end())
+      throw InputError("collision model = soft contact: the resolved lubrication table has no " + geometry +
+                       " rows; run bench/lubrication_calibration for them (spheres: --dimension 3; then set "
+                       "particles/collisions/lubrication calibration table), or set "
+                       "particles/collisions/lubrication activation gap = 0");
     return {g->second.begin()->first, g->second.rbegin()->first};
   }
 
@@ -167,8 +172,13 @@ namespace dlmfd
   }
 
   LubricationCorrection::LubricationCorrection(const CollisionParameters &parameters, const double h,
-                                               const double mu, const double dt, const ResolvedResistance &resolved)
+                                               const double mu, const double dt, const ResolvedResistance &resolved,
+                                               const unsigned int dimension)
     : resolved(resolved)
+    , dimension(dimension)
+    , pair_normal(dimension == 2 ? "pair_normal" : "sphere_pair_normal")
+    , wall_normal(dimension == 2 ? "wall_normal" : "sphere_wall_normal")
+    , wall_tangential(dimension == 2 ? "wall_tangential" : "sphere_wall_tangential")
     , h(h)
     , mu(mu)
     , activation(parameters.lubrication_activation)
@@ -177,14 +187,17 @@ namespace dlmfd
     , nu_dt_over_h2(mu * dt / (h * h))
     , dt_over_h(dt / h)
   {
-    pair_radii = tabulated_radii("pair_normal");
-    wall_radii = tabulated_radii("wall_normal");
+    if (activation > 0.) // else the correction never acts, and needs no table
+      {
+        pair_radii = tabulated_radii(pair_normal);
+        wall_radii = tabulated_radii(wall_normal);
+      }
   }
 
   LubricationCorrection::TabulatedRadii LubricationCorrection::tabulated_radii(const std::string &normal) const
   {
     const auto [lo_n, hi_n] = resolved.radii(normal);
-    const auto [lo_s, hi_s] = resolved.radii("wall_tangential");
+    const auto [lo_s, hi_s] = resolved.radii(wall_tangential);
     return {std::max(lo_n, lo_s), std::min(hi_n, hi_s)};
   }
 
@@ -198,25 +211,57 @@ namespace dlmfd
     return M_PI * std::sqrt(2. * R / gap);
   }
 
-  LubricationCorrection::Coefficients LubricationCorrection::tabulated(const double R, const double g,
+  double LubricationCorrection::sphere_squeeze_form(const double R, const double beta, const double gap)
+  {
+    if (!std::isfinite(beta)) // Cox & Brenner's sphere and wall, a = R
+      {
+        const double L = std::log(R / gap);
+        return 6. * M_PI * R * (R / gap + 0.2 * L + gap / R * L / 21.);
+      }
+    // Jeffrey & Onishi's X^A_11 of the sphere p (a_p = R (1 + beta)/beta), F = 6 pi mu a_p X V
+    const double a_p = R * (1. + beta) / beta, xi = 2. * gap / (a_p * (1. + beta)), b3 = std::pow(1. + beta, 3);
+    const double g_1 = 2. * beta * beta / b3, g_2 = beta * (1. + 7. * beta + beta * beta) / (5. * b3);
+    const double g_3 = (1. + 18. * beta - 29. * beta * beta + 18. * std::pow(beta, 3) + std::pow(beta, 4)) / (42. * b3);
+    const double L   = std::log(1. / xi);
+    return 6. * M_PI * a_p * (g_1 / xi + g_2 * L + g_3 * xi * L);
+  }
+
+  double LubricationCorrection::sphere_shear_form(const double R, const double gap)
+  {
+    return M_PI * R * std::log(R / gap);
+  }
+
+  double LubricationCorrection::squeeze(const Film &film, const double gap) const
+  {
+    return dimension == 2 ? squeeze_form(film.R, gap, film.kappa) : sphere_squeeze_form(film.R, film.beta, gap);
+  }
+
+  double LubricationCorrection::shear(const Film &film, const double gap) const
+  {
+    return dimension == 2 ? shear_form(film.R, gap) : sphere_shear_form(film.R, gap);
+  }
+
+  LubricationCorrection::Coefficients LubricationCorrection::tabulated(const Film &film, const double g,
                                                                        const double g_a, const double g_s,
                                                                        const Motion &motion, const std::string &normal,
-                                                                       const double kappa, const double a_eq) const
+                                                                       const double a_eq) const
   {
     Coefficients c;
-    // the wall's sliding of a cylinder of the same size, F_t = 2 c_s U: its table is 2 C_s
+    // the wall's sliding of a body of the same size: F_t = 2 c_s U for a cylinder, (16/5) c_s U
+    // for a sphere (thin_gap_resistance.h), so its table is that multiple of C_s
     const double pi_n = pi(motion.closing), pi_s = pi(motion.sliding);
-    auto C_s = [&](const double s) { return 0.5 * resolved("wall_tangential", a_eq / h, pi_s, s / h); };
+    const double per_sliding = dimension == 2 ? 0.5 : 5. / 16.;
+    auto C_s = [&](const double s) { return per_sliding * resolved(wall_tangential, a_eq / h, pi_s, s / h); };
     auto C_n = [&](const double s) { return resolved(normal, a_eq / h, pi_n, s / h); };
-    c.squeeze = mu * ((squeeze_form(R, g, kappa) - squeeze_form(R, g_a, kappa)) - (C_n(g) - C_n(g_a)));
+    c.squeeze = mu * ((squeeze(film, g) - squeeze(film, g_a)) - (C_n(g) - C_n(g_a)));
     if (g < g_s)
-      c.shear = mu * ((shear_form(R, g) - shear_form(R, g_s)) - (C_s(g) - C_s(g_s)));
+      c.shear = mu * ((shear(film, g) - shear(film, g_s)) - (C_s(g) - C_s(g_s)));
     return c;
   }
 
   double LubricationCorrection::calibrated_radius(const double a_eq, const std::string &normal) const
   {
-    const auto  &radii = normal == "pair_normal" ? pair_radii : wall_radii;
+    const auto  &radii = normal == pair_normal ? pair_radii : wall_radii;
     const double lo = radii.smallest, hi = radii.largest, A = a_eq / h;
     const double smallest = std::max(lo / radius_extrapolation, smallest_radius_in_cells);
     if (A < smallest * (1. - 1e-12) || A > hi * radius_extrapolation * (1. + 1e-12))
@@ -233,11 +278,10 @@ namespace dlmfd
     return std::clamp(A, lo, hi);
   }
 
-  LubricationCorrection::Coefficients LubricationCorrection::correction(const double R, const double gap,
+  LubricationCorrection::Coefficients LubricationCorrection::correction(const Film &film, const double gap,
                                                                         const Motion      &motion,
                                                                         const std::string &normal,
-                                                                        const double kappa, const double a_eq,
-                                                                        const double a_small) const
+                                                                        const double a_eq, const double a_small) const
   {
     Coefficients c;
     // in contact (overlap) the surfaces touch at their asperities and the film has no
@@ -252,7 +296,7 @@ namespace dlmfd
       return c;
     const double A = calibrated_radius(a_eq, normal);
     if (A == a_eq / h)
-      c = tabulated(R, g, g_a, g_s, motion, normal, kappa, a_eq);
+      c = tabulated(film, g, g_a, g_s, motion, normal, a_eq);
     else
       {
         // beyond the table: the tabulated radius s a_eq at the same gap in cells and Pi, from
@@ -260,12 +304,11 @@ namespace dlmfd
         const double s = A * h / a_eq, ga = std::min(g_a, s * g_a), gs = std::min(g_s, s * g_s);
         if (!(g < ga))
           return c;
-        const Coefficients at = tabulated(s * R, g, ga, gs, motion, normal, kappa, A * h);
-        c.squeeze = at.squeeze * (squeeze_form(R, g, kappa) - squeeze_form(R, ga, kappa)) /
-                    (squeeze_form(s * R, g, kappa) - squeeze_form(s * R, ga, kappa));
+        const Film         at_A = film.scaled(s);
+        const Coefficients at   = tabulated(at_A, g, ga, gs, motion, normal, A * h);
+        c.squeeze = at.squeeze * (squeeze(film, g) - squeeze(film, ga)) / (squeeze(at_A, g) - squeeze(at_A, ga));
         if (g < gs)
-          c.shear = at.shear * (shear_form(R, g) - shear_form(R, gs)) /
-                    (shear_form(s * R, g) - shear_form(s * R, gs));
+          c.shear = at.shear * (shear(film, g) - shear(film, gs)) / (shear(at_A, g) - shear(at_A, gs));
       }
     // where the resolved part rises faster than the thin-gap form (its noise as the bodies
     // cross the cells), the correction adds nothing: it never removes resistance
@@ -278,22 +321,22 @@ namespace dlmfd
                                                                   const double gap, const Motion &motion) const
   {
     const double R = a_p * a_q / (a_p + a_q);
-    return correction(R, gap, motion, "pair_normal", pair_next_order, 2. * R, std::min(a_p, a_q));
+    return correction({R, pair_next_order, a_q / a_p}, gap, motion, pair_normal, 2. * R, std::min(a_p, a_q));
   }
 
   LubricationCorrection::Coefficients LubricationCorrection::wall(const double a, const double gap,
                                                                   const Motion &motion) const
   {
-    return correction(a, gap, motion, "wall_normal", wall_next_order, a, a);
+    return correction({a, wall_next_order, std::numeric_limits<double>::infinity()}, gap, motion, wall_normal, a, a);
   }
 
   void LubricationCorrection::check_radius(const double a) const
   {
     if (activation > 0.)
-      for (const char *normal : {"pair_normal", "wall_normal"})
+      for (const std::string &normal : {pair_normal, wall_normal})
         {
           const double A = calibrated_radius(a, normal), g_a = activation * a * std::min(1., A * h / a);
-          for (const char *geometry : {normal, "wall_tangential"})
+          for (const std::string &geometry : {normal, wall_tangential})
             resolved(geometry, A, 0., g_a / h);
         }
   }

@@ -29,12 +29,13 @@ dlmfd_cli_error_test(missing_file "no_such_file.prm|cannot open" ${_dir}/no_such
 dlmfd_cli_error_test(set_unknown_entry "--set|physics/Reynold number" --set "physics/Reynold number=3" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(set_out_of_range "--set|time/time step|-1" --set "time/time step=-1" ${_dir}/../../prm/heated_cavity_ra1e3.prm)
 dlmfd_cli_error_test(unknown_option "--frobnicate" --frobnicate)
-# 3D: the finite-difference path and the collision forces are 2D so far; a 3D particle has three coordinates;
-# a third vector component belongs to 3D
+# 3D: the finite-difference path and the paper's collision forces are 2D so far; a 3D particle has three
+# coordinates; a third vector component belongs to 3D
 dlmfd_cli_error_test(fd_in_3d "heated_cube_ra1e4.prm|discretisation|finite-difference path is 2D"
   --set "discretisation=finite difference" ${_dir}/../../prm/heated_cube_ra1e4.prm)
-dlmfd_cli_error_test(collisions_in_3d "particles/collisions/collision model|collision forces are 2D so far|collision model = none"
-  --set "particles/particles=0.5, 0.5, 0.5, 0.1" ${_dir}/../../prm/heated_cube_ra1e4.prm)
+dlmfd_cli_error_test(collisions_in_3d "particles/collisions/collision model|cylinder forms of 2D|in 3D use soft contact"
+  --set "particles/particles=0.5, 0.5, 0.5, 0.1" --set "particles/collisions/collision model=lubrication"
+  ${_dir}/../../prm/heated_cube_ra1e4.prm)
 dlmfd_cli_error_test(particle_fields_in_3d "particles/particles|expected x, y, z, radius|got 3"
   --set "particles/particles=0.5, 0.5, 0.1" ${_dir}/../../prm/heated_cube_ra1e4.prm)
 dlmfd_cli_error_test(third_component_in_2d "physics/gravity direction|a third component needs dimension = 3"

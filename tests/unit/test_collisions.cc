@@ -36,7 +36,7 @@ TEST(Lubrication, SqueezeOfTwoEqualCylinders)
   const double a = 0.5, mu = 0.01, r_0 = 0.0625, V = 0.3;
   for (const double gap : {1e-4, 1e-3, 0.01, 0.05})
     {
-      const auto   R = CollisionModel::pair_resistance(a, a, unit(0.), gap, r_0, mu);
+      const auto   R = PaperCollisionForces::pair_resistance(a, a, unit(0.), gap, r_0, mu);
       const auto   F = times(R, {V, 0., 0., 0., 0., 0.}); // p moves towards q along n = e_x
       const double expected = 1.5 * M_PI * mu * V * (std::pow(a / gap, 1.5) - std::pow(a / r_0, 1.5));
       EXPECT_NEAR(F[3], expected, 1e-12 * expected) << "gap " << gap; // q is pushed on along +n
@@ -53,7 +53,7 @@ TEST(Lubrication, CylinderNextToAWall)
   // a^2 Omega (a/h)^{1/2} and no force (all minus their cut-off values)
   const double a = 0.25, mu = 0.02, r_0 = 0.05, gap = 2e-3;
   const Tensor<1, 2> n({0., 1.}); // a bottom wall
-  const auto         R = CollisionModel::wall_resistance(a, n, gap, r_0, mu);
+  const auto         R = PaperCollisionForces::wall_resistance(a, n, gap, r_0, mu);
   auto               cut = [&](const double e) { return std::pow(a / gap, e) - std::pow(a / r_0, e); };
   const auto         Fn  = times(R, {0., -0.1, 0.});
   EXPECT_NEAR(Fn[1], 3 * std::sqrt(2.) * M_PI * mu * 0.1 * cut(1.5), 1e-12 * std::abs(Fn[1]));
@@ -64,7 +64,7 @@ TEST(Lubrication, CylinderNextToAWall)
   EXPECT_NEAR(Fr[2], -2 * std::sqrt(2.) * M_PI * mu * a * a * 0.7 * cut(0.5), 1e-12 * std::abs(Fr[2]));
   EXPECT_NEAR(Fr[0], 0., 1e-14);
   // a wall to the right, n = -e_x: the same squeeze along x
-  const auto Rr = CollisionModel::wall_resistance(a, Tensor<1, 2>({-1., 0.}), gap, r_0, mu);
+  const auto Rr = PaperCollisionForces::wall_resistance(a, Tensor<1, 2>({-1., 0.}), gap, r_0, mu);
   EXPECT_NEAR(times(Rr, {0.1, 0., 0.})[0], -3 * std::sqrt(2.) * M_PI * mu * 0.1 * cut(1.5), 1e-10);
 }
 
@@ -76,7 +76,7 @@ TEST(Lubrication, ResistanceIsSymmetricPositiveAndConservesMomentum)
     {
       const double a_p = 0.2 + 0.3 * (u() + 1), a_q = 0.2 + 0.3 * (u() + 1), gap = 1e-3 * (2 + u());
       const auto   n = unit(M_PI * u());
-      const auto   R = CollisionModel::pair_resistance(a_p, a_q, n, gap, 0.05, 0.1);
+      const auto   R = PaperCollisionForces::pair_resistance(a_p, a_q, n, gap, 0.05, 0.1);
       double       scale = 0;
       for (unsigned int i = 0; i < 6; ++i)
         scale = std::max(scale, std::abs(R(i, i)));
@@ -107,9 +107,9 @@ TEST(Lubrication, ResistanceIsSymmetricPositiveAndConservesMomentum)
 TEST(Lubrication, VanishesAtTheCutOff)
 {
   const double r_0 = 0.0625;
-  const auto   at   = CollisionModel::pair_resistance(0.5, 0.5, unit(0.3), r_0, r_0, 0.1);
-  const auto   near = CollisionModel::pair_resistance(0.5, 0.5, unit(0.3), r_0 * (1 - 1e-9), r_0, 0.1);
-  const auto   wall = CollisionModel::wall_resistance(0.5, unit(M_PI / 2), r_0 * (1 + 1e-9), r_0, 0.1);
+  const auto   at   = PaperCollisionForces::pair_resistance(0.5, 0.5, unit(0.3), r_0, r_0, 0.1);
+  const auto   near = PaperCollisionForces::pair_resistance(0.5, 0.5, unit(0.3), r_0 * (1 - 1e-9), r_0, 0.1);
+  const auto   wall = PaperCollisionForces::wall_resistance(0.5, unit(M_PI / 2), r_0 * (1 + 1e-9), r_0, 0.1);
   for (unsigned int i = 0; i < 6; ++i)
     for (unsigned int j = 0; j < 6; ++j)
       {
@@ -127,24 +127,24 @@ TEST(Lubrication, RepulsiveForcesAndTheirDerivatives)
   const double a = 0.5, F0 = 0.02, range = 1e-3;
   for (const double gap : {1e-7, 1e-5, 2e-4, 1e-3})
     {
-      const auto [F, dF] = CollisionModel::repulsive_force(gap, a, F0, range);
+      const auto [F, dF] = PaperCollisionForces::repulsive_force(gap, a, F0, range);
       const double tau = 1 / range, e = gap / a;
       EXPECT_NEAR(F, F0 * tau * std::exp(-tau * e) / (1 - std::exp(-tau * e)), 1e-8 * F);
       const double d  = 1e-4 * gap;
-      const double fd = (CollisionModel::repulsive_force(gap + d, a, F0, range).first -
-                         CollisionModel::repulsive_force(gap - d, a, F0, range).first) /
+      const double fd = (PaperCollisionForces::repulsive_force(gap + d, a, F0, range).first -
+                         PaperCollisionForces::repulsive_force(gap - d, a, F0, range).first) /
                         (2 * d);
       EXPECT_NEAR(dF, fd, 1e-6 * std::abs(dF)) << "gap " << gap;
       EXPECT_LT(dF, 0.);
     }
-  EXPECT_EQ(CollisionModel::repulsive_force(0.1, a, F0, range).first, 0.); // beyond 40 ranges
+  EXPECT_EQ(PaperCollisionForces::repulsive_force(0.1, a, F0, range).first, 0.); // beyond 40 ranges
   const double rho = 0.05, eps = 1e-4;
-  const auto [G, dG] = CollisionModel::artificial_force(0.02, rho, eps);
+  const auto [G, dG] = PaperCollisionForces::artificial_force(0.02, rho, eps);
   EXPECT_NEAR(G, 0.03 * 0.03 / eps, 1e-12);
-  EXPECT_NEAR(dG, (CollisionModel::artificial_force(0.02 + 1e-7, rho, eps).first -
-                   CollisionModel::artificial_force(0.02 - 1e-7, rho, eps).first) / 2e-7,
+  EXPECT_NEAR(dG, (PaperCollisionForces::artificial_force(0.02 + 1e-7, rho, eps).first -
+                   PaperCollisionForces::artificial_force(0.02 - 1e-7, rho, eps).first) / 2e-7,
               1e-6 * std::abs(dG));
-  EXPECT_EQ(CollisionModel::artificial_force(rho, rho, eps).first, 0.);
+  EXPECT_EQ(PaperCollisionForces::artificial_force(rho, rho, eps).first, 0.);
 }
 
 namespace
@@ -169,7 +169,7 @@ TEST(CollisionStep, ConservesMomentumAcrossThePeriodicBoundaryAndSlowsTheApproac
 {
   // two particles closing across x = 0 = L at the gap 0.015 < h, plus a third far away; no wall within reach
   const Parameters      p = periodic_box(8., 4.);
-  CollisionModel        model(p, 1. / 16);
+  CollisionModel<2>     model(p, 1. / 16);
   std::vector<Particle<2>> particles = {particle(0.49, 2., 0.5, -1., 0.2, 0.3), particle(7.475, 2., 0.5, 1., 0., -1.),
                                      particle(4., 2., 0.5, 0.5, 0.5)};
   std::vector<Tensor<1, 2>> old_velocity;
@@ -201,7 +201,7 @@ TEST(CollisionStep, ConservesMomentumAcrossThePeriodicBoundaryAndSlowsTheApproac
 TEST(CollisionStep, OverlapBeyondTheLimitNamesThePair)
 {
   const Parameters      p = periodic_box(8., 4.);
-  CollisionModel        model(p, 1. / 16);
+  CollisionModel<2>     model(p, 1. / 16);
   std::vector<Particle<2>> particles = {particle(2., 2., 0.5, 0., 0.), particle(2.99, 2., 0.5, 0., 0.)};
   EXPECT_NO_THROW(model.check_overlap(particles, 1., true)); // 0.02 a < 0.05 a
   particles[1].center[0] = 2.97;                              // 0.06 a

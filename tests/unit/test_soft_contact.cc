@@ -94,7 +94,7 @@ namespace
 
   /// Runs the collision step and the move until no contact is left (and at
   /// least @p min_steps steps); returns the steps in contact.
-  unsigned int collide(CollisionModel &model, std::vector<Particle<2>> &particles, const double dt,
+  unsigned int collide(CollisionModel<2> &model, std::vector<Particle<2>> &particles, const double dt,
                        const unsigned int max_steps = 2000)
   {
     unsigned int in_contact = 0, steps = 0;
@@ -137,7 +137,7 @@ TEST(SoftContact, DryBinaryCollisionGivesTheRestitutionCoefficientAndDuration)
   for (const double e : {0.97, 0.5, 0.1})
     {
       const Parameters p = dry_box(e, 0.);
-      CollisionModel   model(p, 1. / 8);
+      CollisionModel<2> model(p, 1. / 8);
       // unequal disks, head on along a tilted line of centres
       const Tensor<1, 2>    n({0.6, 0.8});
       std::vector<Particle<2>> particles = {particle(3., 3., 0.5, 0., 0.), particle(0., 0., 0.3, 0., 0.)};
@@ -173,7 +173,7 @@ TEST(SoftContact, ObliqueImpactOnAWallFollowsTheImpulseTheory)
   for (const double psi : {0.1 * psi_c, 2. * psi_c, 4. * psi_c})
     {
       const Parameters      p = dry_box(e, mu_c);
-      CollisionModel        model(p, 1. / 8);
+      CollisionModel<2>     model(p, 1. / 8);
       std::vector<Particle<2>> particles = {particle(4., a + 0.002, a, psi * v_n, -v_n)};
       collide(model, particles, p.time.time_step);
       const auto  &P       = particles[0];
@@ -202,7 +202,7 @@ TEST(SoftContact, ObliqueImpactOnAWallFollowsTheImpulseTheory)
 TEST(SoftContact, FrictionalPairCollisionConservesMomentumAndAngularMomentum)
 {
   const Parameters      p = dry_box(0.7, 0.3);
-  CollisionModel        model(p, 1. / 8);
+  CollisionModel<2>     model(p, 1. / 8);
   std::vector<Particle<2>> particles = {particle(3., 3., 0.4, 0.3, 0.1, 2.), particle(3.79, 3.3, 0.45, -0.4, -0.2, -1.)};
   auto totals = [&]() {
     Tensor<1, 2> P;
@@ -232,7 +232,7 @@ TEST(SoftContact, RestingDiskCarriesItsWeightOutOfTheFluidStep)
   // step carries balances the weight, so that step's U* stays U^n (no weight
   // is put into the fluid) and the sub-steps keep it at rest.
   const Parameters      p = dry_box(0.5, 0.2);
-  CollisionModel        model(p, 1. / 8);
+  CollisionModel<2>     model(p, 1. / 8);
   const double          g = 0.5;
   std::vector<Particle<2>> particles = {particle(3., 0.5 + 0.01, 0.5, 0.02, -0.2)};
   const double          dt = p.time.time_step, M = dry_density_ratio * particles[0].volume();
@@ -307,7 +307,7 @@ TEST(LocalDirectSolver, RefactorisationKeepsThePatternWithItsZeros)
 TEST(SoftContact, OverlapBeyondTheContactLimitNamesThePairAndTheRemedy)
 {
   const Parameters      p = dry_box(0.9, 0.1);
-  CollisionModel        model(p, 1. / 8);
+  CollisionModel<2>     model(p, 1. / 8);
   std::vector<Particle<2>> particles = {particle(2., 2., 0.5, 0., 0.), particle(2.96, 2., 0.5, 0., 0.)};
   EXPECT_NO_THROW(model.check_overlap(particles, 1., true)); // 0.08 a < 0.1 a
   particles[1].center[0] = 2.94;                              // 0.12 a

@@ -121,9 +121,7 @@ namespace dlmfd
     std::vector<Vector<double>>                       torque_weights; // per rotation
     RigidMotions                                      rigid_motions;  // R of (51)-(53)
     ParticleBlocks                                    rigid_blocks;   // A_pp of the rigidity multiplier
-    std::unique_ptr<CollisionModel>                   collisions;     // (2D; 3D: none)
-    NeighbourList<dim>                                neighbours;     // the overlap check without collision model
-    BoxWalls<dim>                                     walls;
+    std::unique_ptr<CollisionModel<dim>>              collisions;
     double                                            shifted = 0.;
     std::vector<std::pair<double, std::string>>       disk_series, surface_series, solid_series;
     MPI_Comm                                          comm;

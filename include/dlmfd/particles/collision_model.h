@@ -32,6 +32,10 @@
 // Overlapping surfaces: the forces use the gap overlap_gap * a while the
 // positions stay (the paper, after the ASD code); an overlap beyond
 // overlap_limit * a stops the run with a message naming the pair.
+//
+// CollisionModel<dim> serves disks and spheres; the paper's two models
+// (lubrication, repulsive force) are the cylinder forms of 2D
+// (PaperCollisionForces), the soft contact is written for both dimensions.
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -39,6 +43,7 @@
 #include <dlmfd/particles/box_walls.h>
 #include <dlmfd/particles/neighbour_list.h>
 #include <dlmfd/particles/particle.h>
+#include <dlmfd/particles/thin_gap_resistance.h>
 
 #include <deal.II/lac/full_matrix.h>
 
@@ -49,54 +54,22 @@
 
 namespace dlmfd
 {
+  template <int dim>
   class SoftContact;
 
-  class CollisionModel
+  /// collision model = lubrication | repulsive force: the paper's forces of Section 3.3
+  /// between cylinders (2D), and the implicit sub-step (72) that applies them.
+  class PaperCollisionForces
   {
   public:
-    /// @p h: the fluid cell size (the unit of the cut-offs); @p comm: the
-    /// ranks that share the soft contact's sub-steps.
-    CollisionModel(const Parameters &parameters, double h, MPI_Comm comm = MPI_COMM_SELF);
-    ~CollisionModel();
+    using ModeForce = std::array<double, 3>;
+    PaperCollisionForces(const Parameters &parameters, double h);
 
-    bool enabled() const { return parameters.model != CollisionParameters::Model::none; }
-
-    /// (72): the particles' velocities U* become U^{n+1}. @p old_velocity,
-    /// @p old_angular_velocity: U^n (the repulsive forces' linearisation;
-    /// the start of the soft contact's sub-steps).
-    void step(std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
-              const std::vector<double> &old_angular_velocity, double dt);
-    /// collision model = soft contact: the move of the last step (X^{n+1} -
-    /// X^n and the turn) as its sub-steps integrated it; else nullptr (the
-    /// move of (52)).
-    const std::vector<Tensor<1, 2>> *displacement() const;
-    const std::vector<double>       *rotation() const;
-    /// collision model = soft contact: the contact force (F_x, F_y, torque)
-    /// per particle that the fluid step's particle equations (52) carry, the
-    /// mean of the last step (soft_contact.h says why); else nullptr.
-    const std::vector<std::array<double, 3>> *fluid_step_force() const;
-    /// The contact memory (the tangential springs of soft contact) in the checkpoint.
-    void save(StateWriter &out) const;
-    void load(StateReader &in);
-    /// The forces F^s at the particles' current positions and velocities,
-    /// without changing them (into last_force(): particles that do not
-    /// move freely, whose velocities are given).
-    void evaluate(const std::vector<Particle<2>> &particles);
-
-    /// F^s of the last step on each particle: (F_x, F_y, torque) = M (U^{n+1} - U*)/dt
-    /// (after evaluate(): the forces themselves).
-    const std::vector<std::array<double, 3>> &last_force() const { return force; }
-    /// The number of particle pairs and particle-wall contacts that took part in the last step.
-    unsigned int last_contacts() const { return n_contacts; }
-
-    /// Throws RunError naming the pair (or the particle and the wall) if
-    /// two particles, or a particle and a wall, overlap by more than the
-    /// overlap limit (at all where no forces act: collision model = none,
-    /// or particles that do not move freely, @p forces_act = false).
-    void check_overlap(const std::vector<Particle<2>> &particles, double time, bool forces_act);
-    /// At the start: throws InputError if the model cannot serve these particles
-    /// (soft contact: a radius outside the lubrication calibration), before a pair comes near.
-    void check_particles(const std::vector<Particle<2>> &particles) const;
+    /// (72): U* becomes U^{n+1}; @p force M (U^{n+1} - U*)/dt per particle; returns the contacts.
+    unsigned int step(std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity, double dt,
+                      std::vector<ModeForce> &force);
+    /// The forces at the particles' positions and velocities; returns the contacts.
+    unsigned int evaluate(const std::vector<Particle<2>> &particles, std::vector<ModeForce> &force);
 
     // The pieces, for the tests. Velocities are V = (U_x, U_y, omega) per
     // body; forces (F_x, F_y, torque) likewise.
@@ -109,12 +82,6 @@ namespace dlmfd
     /// The same for a cylinder next to a plane wall, n the unit normal from
     /// the wall to the centre: F = -R (V - V_wall), V_wall = (wall velocity, 0) (3 x 3).
     static FullMatrix<double> wall_resistance(double a, const Tensor<1, 2> &n, double gap, double r_0, double mu);
-    /// The thin-gap resistance with the squeeze and shear coefficients
-    /// @p c_n, @p c_s in the frame of the contact point (doc/method.md),
-    /// @p l_p, @p l_q the moment arms from the centres to it: 6 x 6 for a
-    /// pair; 3 x 3 for a body next to a wall (@p l_p = infinity, @p l_q = a).
-    static FullMatrix<double> thin_gap_resistance(double l_p, double l_q, const Tensor<1, 2> &n, double c_n,
-                                                  double c_s);
     /// F^sP(gap) and dF^sP/dgap, e = gap/a, tau = 1/range.
     static std::pair<double, double> repulsive_force(double gap, double a, double F_0, double range);
     /// Glowinski's force (rho - gap)^2/epsilon below rho, and its derivative.
@@ -144,12 +111,70 @@ namespace dlmfd
     /// The normal force and its gap derivative at @p gap (a: the radius it is scaled by).
     std::pair<double, double> normal_force(double gap, double a, bool wall) const;
 
-    CollisionParameters                parameters;
-    BoxWalls<2>                           walls;
-    double                             mu, h, density_ratio;
-    NeighbourList<2>                      neighbours;
-    std::unique_ptr<SoftContact>       soft; // collision model = soft contact
-    std::vector<std::array<double, 3>> force;
-    unsigned int                       n_contacts = 0;
+    CollisionParameters parameters;
+    BoxWalls<2>         walls;
+    double              mu, h, density_ratio;
+    NeighbourList<2>    neighbours;
+  };
+
+  template <int dim>
+  class CollisionModel
+  {
+  public:
+    /// Per body: the force (F, then the torque) of n_rigid_modes(dim) numbers.
+    using ModeForce = std::array<double, n_rigid_modes(dim)>;
+
+    /// @p h: the fluid cell size (the unit of the cut-offs); @p comm: the
+    /// ranks that share the soft contact's sub-steps.
+    CollisionModel(const Parameters &parameters, double h, MPI_Comm comm = MPI_COMM_SELF);
+    ~CollisionModel();
+
+    bool enabled() const { return parameters.model != CollisionParameters::Model::none; }
+
+    /// (72): the particles' velocities U* become U^{n+1}. @p old_velocity,
+    /// @p old_angular_velocity: U^n (the repulsive forces' linearisation;
+    /// the start of the soft contact's sub-steps).
+    void step(std::vector<Particle<dim>> &particles, const std::vector<Tensor<1, dim>> &old_velocity,
+              const std::vector<AngularVector<dim>> &old_angular_velocity, double dt);
+    /// collision model = soft contact: the move of the last step (X^{n+1} -
+    /// X^n and the turn) as its sub-steps integrated it; else nullptr (the
+    /// move of (52)).
+    const std::vector<Tensor<1, dim>>     *displacement() const;
+    const std::vector<AngularVector<dim>> *rotation() const;
+    /// collision model = soft contact: the contact force (F, torque)
+    /// per particle that the fluid step's particle equations (52) carry, the
+    /// mean of the last step (soft_contact.h says why); else nullptr.
+    const std::vector<ModeForce> *fluid_step_force() const;
+    /// The contact memory (the tangential springs of soft contact) in the checkpoint.
+    void save(StateWriter &out) const;
+    void load(StateReader &in);
+    /// The forces F^s at the particles' current positions and velocities,
+    /// without changing them (into last_force(): particles that do not
+    /// move freely, whose velocities are given).
+    void evaluate(const std::vector<Particle<dim>> &particles);
+
+    /// F^s of the last step on each particle: (F, torque) = M (U^{n+1} - U*)/dt
+    /// (after evaluate(): the forces themselves).
+    const std::vector<ModeForce> &last_force() const { return force; }
+    /// The number of particle pairs and particle-wall contacts that took part in the last step.
+    unsigned int last_contacts() const { return n_contacts; }
+
+    /// Throws RunError naming the pair (or the particle and the wall) if
+    /// two particles, or a particle and a wall, overlap by more than the
+    /// overlap limit (at all where no forces act: collision model = none,
+    /// or particles that do not move freely, @p forces_act = false).
+    void check_overlap(const std::vector<Particle<dim>> &particles, double time, bool forces_act);
+    /// At the start: throws InputError if the model cannot serve these particles
+    /// (soft contact: a radius outside the lubrication calibration), before a pair comes near.
+    void check_particles(const std::vector<Particle<dim>> &particles) const;
+
+  private:
+    CollisionParameters                   parameters;
+    BoxWalls<dim>                         walls;
+    NeighbourList<dim>                    neighbours;
+    std::unique_ptr<SoftContact<dim>>     soft;  // collision model = soft contact
+    std::unique_ptr<PaperCollisionForces> paper; // collision model = lubrication | repulsive force (2D)
+    std::vector<ModeForce>                force;
+    unsigned int                          n_contacts = 0;
   };
 } // namespace dlmfd

@@ -58,6 +58,17 @@
 // surface velocities. The pair's shear is calibrated on a cylinder of the
 // same size sliding along a wall (cylinders below 4 cells in radius are not
 // resolved near a wall at all: the calibration starts at 4).
+//
+// In 3D (spheres) the same correction with the sphere forms and the sphere
+// columns of the table (sphere_pair_normal, sphere_wall_normal,
+// sphere_wall_tangential: bench/lubrication_calibration --dimension 3): the
+// squeeze of Jeffrey & Onishi (1984), X^A_11 = g_1/xi + g_2 ln(1/xi) + g_3 xi
+// ln(1/xi) with xi = 2g/(a_p + a_q) and g_1..g_3 of beta = a_q/a_p (a wall:
+// Brenner's 6 pi mu a [a/g + (1/5) ln(a/g) + (1/21) (g/a) ln(a/g)], Cox &
+// Brenner 1967), whose 1/g term is 6 pi mu R^2/g; the shear coefficient the
+// film constant pi mu R ln(1/g) of thin_gap_resistance.h, whose sliding past a
+// wall is (16/5) c_s U. The logarithmic terms are the sphere's own: the
+// cylinder's next order (kappa) has no part here.
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -104,8 +115,9 @@ namespace dlmfd
   public:
     /// @p h the fluid cell size, @p mu the viscosity 1/Re (= nu: the fluid's density is 1),
     /// @p dt the fluid time step.
+    /// @p dimension: 2 (cylinders) or 3 (spheres: the forms and the table columns of spheres).
     LubricationCorrection(const CollisionParameters &parameters, double h, double mu, double dt,
-                          const ResolvedResistance &resolved = ResolvedResistance());
+                          const ResolvedResistance &resolved = ResolvedResistance(), unsigned int dimension = 2);
 
     struct Coefficients
     {
@@ -135,6 +147,11 @@ namespace dlmfd
     /// with its next-order term, the shear pi (2R/g)^{1/2}.
     static double squeeze_form(double R, double gap, double kappa = 0.);
     static double shear_form(double R, double gap);
+    /// The sphere forms per unit mu: the squeeze of two spheres of reduced radius @p R and
+    /// radius ratio @p beta = a_q/a_p (infinite: a sphere of radius R and a wall) in the
+    /// form of Jeffrey & Onishi, and the film constant pi R ln(R/g) of the shear.
+    static double sphere_squeeze_form(double R, double beta, double gap);
+    static double sphere_shear_form(double R, double gap);
     /// kappa of two equal cylinders: our boundary-integral solution (bench/two_cylinder_stokes,
     /// doc/data/two_cylinder_stokes.csv), F = 3 pi mu U (a/g)^{3/2} + 16.1 mu U (a/g)^{1/2}
     /// at +-U, i.e. kappa = 16.1 / (3 pi) / 2 with R = a/2 (used for unequal pairs too, in R).
@@ -151,15 +168,24 @@ namespace dlmfd
     static constexpr double smallest_radius_in_cells = 3.;
 
   private:
-    /// c(g) of one geometry: R the reduced radius, @p kappa its next-order term, a_eq the
-    /// radius of the calibration run with the same reduced radius, a_small the radius the
-    /// activation and roughness gaps are measured in.
-    Coefficients correction(double R, double gap, const Motion &motion, const std::string &normal, double kappa,
+    /// The film of one geometry: the reduced radius R, the cylinders' next-order term kappa,
+    /// the spheres' radius ratio beta (infinite: a wall).
+    struct Film
+    {
+      double R, kappa, beta;
+      Film scaled(double s) const { return {s * R, kappa, beta}; }
+    };
+    /// The thin-gap forms S of @p film in this dimension, per unit mu.
+    double squeeze(const Film &film, double gap) const;
+    double shear(const Film &film, double gap) const;
+    /// c(g) of one geometry: a_eq the radius of the calibration run with the same reduced
+    /// radius, a_small the radius the activation and roughness gaps are measured in.
+    Coefficients correction(const Film &film, double gap, const Motion &motion, const std::string &normal,
                             double a_eq, double a_small) const;
     /// The correction of a tabulated radius a_eq (in the table): [S(g) - S(g_a)] - [C(g) - C(g_a)]
     /// for the squeeze, the same with g_s for the shear, not yet clipped at 0.
-    Coefficients tabulated(double R, double g, double g_a, double g_s, const Motion &motion,
-                           const std::string &normal, double kappa, double a_eq) const;
+    Coefficients tabulated(const Film &film, double g, double g_a, double g_s, const Motion &motion,
+                           const std::string &normal, double a_eq) const;
     /// The tabulated radius (a/h) a correction of @p a_eq is taken from; throws InputError
     /// below smallest_radius_in_cells and above radius_extrapolation times the largest.
     double calibrated_radius(double a_eq, const std::string &normal) const;
@@ -173,6 +199,8 @@ namespace dlmfd
     TabulatedRadii tabulated_radii(const std::string &normal) const;
 
     ResolvedResistance resolved;
+    unsigned int       dimension;
+    std::string        pair_normal, wall_normal, wall_tangential; // the table's geometries of this dimension
     TabulatedRadii     pair_radii, wall_radii;
     double             h, mu, activation, shear_activation, epsilon_r;
     double             nu_dt_over_h2, dt_over_h;

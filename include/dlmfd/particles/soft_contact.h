@@ -29,6 +29,12 @@
 // lubrication correction stays in the sub-steps alone: its
 // resistance is stiff (R dt / M >> 1 near contact), and an explicit copy of it
 // in the multiplier step would throw the fluid about.
+//
+// One code for disks and spheres: a body has n_rigid_modes(dim) velocity
+// unknowns (U, then omega: 3 in 2D, 6 in 3D), the tangential spring lies in
+// the tangent plane (a line in 2D, a plane in 3D), the film's resistance is
+// thin_gap_resistance<dim> with the forms of the dimension
+// (lubrication_correction.h).
 #pragma once
 
 #include <dlmfd/core/parameters.h>
@@ -38,6 +44,7 @@
 #include <dlmfd/particles/lubrication_correction.h>
 #include <dlmfd/particles/neighbour_list.h>
 #include <dlmfd/particles/particle.h>
+#include <dlmfd/particles/thin_gap_resistance.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -47,9 +54,14 @@
 
 namespace dlmfd
 {
+  template <int dim>
   class SoftContact
   {
   public:
+    static constexpr unsigned int n_modes = n_rigid_modes(dim);
+    /// Per body: the force (F, then the torque) of n_modes numbers.
+    using ModeForce = std::array<double, n_modes>;
+
     /// @p comm: the ranks that share out the clusters of the sub-steps
     /// (every rank gets every result: the particles are known to all).
     SoftContact(const Parameters &parameters, double h, MPI_Comm comm);
@@ -57,25 +69,25 @@ namespace dlmfd
     /// The sub-steps of one fluid step of @p dt: U* (the particles'
     /// velocities) becomes U^{n+1}, and displacement()/rotation() the move
     /// over the step. @p old_velocity, @p old_angular_velocity: U^n.
-    /// @p force: the short-range force of the step per particle (F_x, F_y,
-    /// torque), M (U^{n+1} - U*)/dt + the fluid_step_force() the step's U* had.
-    void step(std::vector<Particle<2>> &particles, const std::vector<Tensor<1, 2>> &old_velocity,
-              const std::vector<double> &old_angular_velocity, double dt, std::vector<std::array<double, 3>> &force);
+    /// @p force: the short-range force of the step per particle (F, torque),
+    /// M (U^{n+1} - U*)/dt + the fluid_step_force() the step's U* had.
+    void step(std::vector<Particle<dim>> &particles, const std::vector<Tensor<1, dim>> &old_velocity,
+              const std::vector<AngularVector<dim>> &old_angular_velocity, double dt, std::vector<ModeForce> &force);
     /// The forces at the current positions and velocities (particles whose
     /// motion is given): the lubrication correction and the normal contact.
-    void evaluate(const std::vector<Particle<2>> &particles, std::vector<std::array<double, 3>> &force);
+    void evaluate(const std::vector<Particle<dim>> &particles, std::vector<ModeForce> &force);
     /// Throws InputError if a radius lies outside the lubrication correction's calibration.
-    void check_particles(const std::vector<Particle<2>> &particles) const;
+    void check_particles(const std::vector<Particle<dim>> &particles) const;
 
-    /// The move of the last step, X^{n+1} - X^n and theta^{n+1} - theta^n.
-    const std::vector<Tensor<1, 2>> &displacement() const { return moved; }
-    const std::vector<double>       &rotation() const { return turned; }
-    unsigned int                     last_contacts() const { return n_contacts; }
-    unsigned int                     substeps(double dt) const;
-    /// The mean contact force (F_x, F_y, torque) per particle over the last
+    /// The move of the last step, X^{n+1} - X^n and the rotation vector (2D: angle) of the turn.
+    const std::vector<Tensor<1, dim>>     &displacement() const { return moved; }
+    const std::vector<AngularVector<dim>> &rotation() const { return turned; }
+    unsigned int                           last_contacts() const { return n_contacts; }
+    unsigned int                           substeps(double dt) const;
+    /// The mean contact force (F, torque) per particle over the last
     /// step, which the next fluid step's particle equations carry (empty:
     /// none yet).
-    const std::vector<std::array<double, 3>> &fluid_step_force() const { return contact_force; }
+    const std::vector<ModeForce> &fluid_step_force() const { return contact_force; }
 
     void save(StateWriter &out) const;
     void load(StateReader &in);
@@ -86,24 +98,25 @@ namespace dlmfd
     static constexpr unsigned int wall_key = 1u << 30;
     struct Candidate
     {
-      Key          key;
-      Tensor<1, 2> separation; // X_q - X_p at X^n (pairs: the shortest way round); walls: distance x normal
+      Key            key;
+      Tensor<1, dim> separation; // X_q - X_p at X^n (pairs: the shortest way round); walls: distance x normal
     };
-    std::vector<Candidate> candidates(const std::vector<Particle<2>> &particles, double reach);
+    std::vector<Candidate> candidates(const std::vector<Particle<dim>> &particles, double reach);
     /// A candidate's contact geometry with the bodies moved by @p shift_p, @p shift_q from X^n
     /// (a wall: the particle is q): n from p (or the wall) towards q, the surface gap, and the
     /// moment arms from the centres to the contact point (a wall's: infinite).
     struct Geometry
     {
-      Tensor<1, 2> n;
-      double       gap, l_p, l_q;
+      Tensor<1, dim> n;
+      double         gap, l_p, l_q;
     };
-    static Geometry geometry(const Candidate &c, const Tensor<1, 2> &shift_p, const Tensor<1, 2> &shift_q,
+    static Geometry geometry(const Candidate &c, const Tensor<1, dim> &shift_p, const Tensor<1, dim> &shift_q,
                              double a_p, double a_q);
     /// The closing and sliding speeds of the surfaces at the contact point of @p g, q's
     /// velocity relative to p's (a wall: @p U_p the wall's velocity, no spin).
-    static LubricationCorrection::Motion relative_motion(const Geometry &g, bool wall, const Tensor<1, 2> &U_p,
-                                                         double omega_p, const Tensor<1, 2> &U_q, double omega_q);
+    static LubricationCorrection::Motion relative_motion(const Geometry &g, bool wall, const Tensor<1, dim> &U_p,
+                                                         const AngularVector<dim> &omega_p, const Tensor<1, dim> &U_q,
+                                                         const AngularVector<dim> &omega_q);
 
     /// A cluster: particles (ascending) that candidates link, and those candidates (indices into
     /// the step's list); a particle alone whose U* carries a contact force is one too.
@@ -111,25 +124,24 @@ namespace dlmfd
     {
       std::vector<unsigned int> members, links;
     };
-    std::vector<Cluster> find_clusters(const std::vector<Candidate>              &found,
-                                       const std::vector<std::array<double, 3>> &carried) const;
+    std::vector<Cluster> find_clusters(const std::vector<Candidate> &found, const std::vector<ModeForce> &carried) const;
     /// The rank that integrates each cluster: the largest first, to the least loaded rank.
     std::vector<unsigned int> share_out(const std::vector<Cluster> &clusters) const;
     /// What a cluster's sub-steps give one body, and a contact's tangential spring, as every rank gets them.
     struct BodyResult
     {
       unsigned int particle;
-      double       U[2], omega, moved[2], turned, contact[3];
+      double       V[n_modes], moved[n_modes], contact[n_modes]; // U, omega; the translation, the turn; F, torque
       template <class Archive>
       void serialize(Archive &ar, const unsigned int)
       {
-        ar &particle &U &omega &moved &turned &contact;
+        ar &particle &V &moved &contact;
       }
     };
     struct Spring
     {
       unsigned int p, q;
-      double       xi[2];
+      double       xi[dim];
       template <class Archive>
       void serialize(Archive &ar, const unsigned int)
       {
@@ -139,31 +151,31 @@ namespace dlmfd
     template <typename T>
     std::vector<T> gather(const std::vector<T> &mine) const;
     /// The sub-steps of one cluster, with its own system; returns the forces acting in its last sub-step.
-    unsigned int integrate(const std::vector<Particle<2>> &particles, const std::vector<Candidate> &found,
-                           const Cluster &cluster, const std::vector<Tensor<1, 2>> &old_velocity,
-                           const std::vector<double> &old_angular_velocity,
-                           const std::vector<std::array<double, 3>> &in_fluid_step, double dt,
-                           std::vector<BodyResult> &results, std::vector<Spring> &kept) const;
+    unsigned int integrate(const std::vector<Particle<dim>> &particles, const std::vector<Candidate> &found,
+                           const Cluster &cluster, const std::vector<Tensor<1, dim>> &old_velocity,
+                           const std::vector<AngularVector<dim>> &old_angular_velocity,
+                           const std::vector<ModeForce> &in_fluid_step, double dt, std::vector<BodyResult> &results,
+                           std::vector<Spring> &kept) const;
 
     /// A body of the sub-step: its inertia and its velocity of the sub-step.
     struct Body
     {
-      double       mass, inertia, radius;
-      Tensor<1, 2> U;
-      double       omega;
+      double             mass, inertia, radius;
+      Tensor<1, dim>     U;
+      AngularVector<dim> omega;
     };
 
-    CollisionParameters      parameters;
-    MPI_Comm                 comm;
-    BoxWalls<2>                 walls;
-    double                   h, mu, density_ratio, time_step;
-    ContactLaw<2>            law;
-    LubricationCorrection    lubrication;
-    NeighbourList<2>            neighbours;
-    std::map<Key, Tensor<1, 2>> springs;
-    std::vector<std::array<double, 3>> contact_force; // fluid_step_force()
-    std::vector<Tensor<1, 2>> moved;
-    std::vector<double>       turned;
-    unsigned int              n_contacts = 0;
+    CollisionParameters                         parameters;
+    MPI_Comm                                    comm;
+    BoxWalls<dim>                               walls;
+    double                                      h, mu, density_ratio, time_step;
+    ContactLaw<dim>                             law;
+    LubricationCorrection                       lubrication;
+    NeighbourList<dim>                          neighbours;
+    std::map<Key, Tensor<1, dim>>               springs;
+    std::vector<ModeForce>                      contact_force; // fluid_step_force()
+    std::vector<Tensor<1, dim>>                 moved;
+    std::vector<AngularVector<dim>>             turned;
+    unsigned int                                n_contacts = 0;
   };
 } // namespace dlmfd
