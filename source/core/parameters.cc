@@ -515,11 +515,12 @@ namespace dlmfd
                       "spring-dashpot contact with Coulomb friction (restitution coefficient, contact "
                       "duration, friction coefficient) sub-stepped inside the fluid step, plus the "
                       "lubrication the mesh misses (the thin-gap resistance minus the resolved one measured "
-                      "for this h/a, time step and closing speed; particles of 3 to 32 cells in radius), "
+                      "for this h/a, time step and closing speed; disks of 3 to 32 cells in radius, spheres "
+                      "of 3 to 12 with the sphere forms and their own columns of the table), "
                       "frozen below the roughness gap and off in contact; "
                       "lubrication = the paper's (Section 3.3) unresolved lubrication force (73) of 2D cylinders, cut off at "
                       "r_0, plus the short-range repulsive force F^sP; repulsive force = the artificial "
-                      "force of Glowinski et al. (2001); none = an overlap stops the run. Solved "
+                      "force of Glowinski et al. (2001) (both 2D only); none = an overlap stops the run. Solved "
                       "implicitly after the multiplier step, (72).");
     prm.declare_entry("lubrication cut-off", "1", Patterns::Double(0.),
                       "r_0 of (73), in fluid cells h: the gap below which the lubrication force the "
