@@ -907,9 +907,11 @@ namespace dlmfd
             if (particles.rigidity_multiplier != ParticleParameters::RigidityMultiplier::disk_mesh)
               fail({"particles"}, "rigidity multiplier",
                    "the collocation elements are 2D; in 3D use rigidity multiplier = disk mesh (the ball mesh)");
-            if (particles.thermal == ParticleParameters::ThermalCondition::solid_temperature)
-              fail({"particles"}, "temperature condition",
-                   "the solid temperature is 2D so far; in 3D use fixed surface temperature or none");
+            if (particles.thermal == ParticleParameters::ThermalCondition::solid_temperature &&
+                particles.solid_conduction == ParticleParameters::SolidConduction::fluid_gradient)
+              fail({"particles"}, "solid conduction",
+                   "fluid gradient integrates the fluid's gradient over disk-cell intersections, 2D so far; in 3D "
+                   "use solid mesh");
             if (particles.collisions.model != CollisionParameters::Model::none &&
                 particles.collisions.model != CollisionParameters::Model::soft_contact)
               fail({"particles", "collisions"}, "collision model",

@@ -60,11 +60,7 @@ namespace dlmfd
                                                               temperature.multiplier_field(), locator, pp, comm);
       }
     if (pp.thermal == ParticleParameters::ThermalCondition::solid_temperature)
-      {
-        if constexpr (dim == 2)
-          solid = std::make_unique<SolidTemperature>(state, parameters, mesh.cell_size(), temperature, locator, comm);
-        AssertThrow(solid, ExcMessage("the solid temperature is 2D")); // (Parameters::check)
-      }
+      solid = std::make_unique<SolidTemperature<dim>>(state, parameters, mesh.cell_size(), temperature, locator, comm);
     const auto tfield       = temperature.multiplier_field();
     temperature_dofs        = tfield.dof_handler;
     temperature_constraints = tfield.constraints;
@@ -165,15 +161,24 @@ namespace dlmfd
     // int_P T and int_P T g.(e_k x r) at 3/2 T^n - 1/2 T^{n-1}, from the scalar ball mesh
     std::vector<double>             T_integral(state.size(), 0.);
     std::vector<AngularVector<dim>> T_moment(state.size(), AngularVector<dim>());
-    if constexpr (dim == 2)
-      if (solid && beta != 0.)
-        {
-          T_integral = solid->extrapolated_integral([](const Point<2> &, unsigned int) { return 1.; });
-          T_moment   = solid->extrapolated_integral([&](const Point<2> &x, const unsigned int p) {
+    if (solid && beta != 0.)
+      {
+        T_integral = solid->extrapolated_integral([](const Point<dim> &, unsigned int) { return 1.; });
+        if constexpr (dim == 2)
+          T_moment = solid->extrapolated_integral([&](const Point<2> &x, const unsigned int p) {
             const Tensor<1, 2> r = x - state[p].center;
-            return -g_hat[0] * r[1] + g_hat[1] * r[0];
+            return -g_hat[0] * r[1] + g_hat[1] * r[0]; // (written out: the digits of the 2D cases)
           });
-        }
+        else
+          for (unsigned int k = 0; k < n_rotations(dim); ++k)
+            {
+              const auto moment_k = solid->extrapolated_integral([&](const Point<dim> &x, const unsigned int p) {
+                return g_hat * rotation_mode<dim>(k, x - state[p].center);
+              });
+              for (unsigned int p = 0; p < state.size(); ++p)
+                rotation_component_of(T_moment[p], k) = moment_k[p];
+            }
+      }
     if (!solid && temperature_sampling && beta != 0.)
       {
         Vector<double> s_now, s_old;
@@ -263,9 +268,8 @@ namespace dlmfd
       }
     if (temperature_disk)
       temperature_disk->move(state);
-    if constexpr (dim == 2)
-      if (solid)
-        solid->move(state);
+    if (solid)
+      solid->move(state);
     update_geometry();
   }
 
@@ -422,10 +426,9 @@ namespace dlmfd
                              std::string("particle_surfaces_") + number + ".vtu", "particle_surfaces.pvd", time,
                              surface_series);
       }
-    if constexpr (dim == 2)
     if (solid)
       {
-        PeriodicDataOut<2, 2> out;
+        PeriodicDataOut<dim, dim> out;
         out.attach_dof_handler(solid->mesh().dof_handler());
         out.add_data_vector(solid->temperature(), "T_s");
         out.add_data_vector(solid->multiplier(), "lambda_T");

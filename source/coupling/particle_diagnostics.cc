@@ -7,7 +7,7 @@ namespace dlmfd
   particle_diagnostics(const ParticleMotion<dim> &motion, const MultiplierConstraint<dim> &rigid,
                        const std::vector<Vector<double>>                         &torque_weights,
                        const std::vector<std::array<double, n_rigid_modes(dim)>> &contact_forces,
-                       const MultiplierConstraint<dim> *thermal, const SolidTemperature *solid, const double peclet)
+                       const MultiplierConstraint<dim> *thermal, const SolidTemperature<dim> *solid, const double peclet)
   {
     const auto                           &state = motion.particles();
     std::vector<ParticleDiagnostics<dim>> d(state.size());
@@ -57,9 +57,9 @@ namespace dlmfd
   template std::vector<ParticleDiagnostics<2>>
   particle_diagnostics(const ParticleMotion<2> &, const MultiplierConstraint<2> &, const std::vector<Vector<double>> &,
                        const std::vector<std::array<double, 3>> &, const MultiplierConstraint<2> *,
-                       const SolidTemperature *, double);
+                       const SolidTemperature<2> *, double);
   template std::vector<ParticleDiagnostics<3>>
   particle_diagnostics(const ParticleMotion<3> &, const MultiplierConstraint<3> &, const std::vector<Vector<double>> &,
                        const std::vector<std::array<double, 6>> &, const MultiplierConstraint<3> *,
-                       const SolidTemperature *, double);
+                       const SolidTemperature<3> *, double);
 } // namespace dlmfd

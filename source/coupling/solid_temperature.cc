@@ -30,10 +30,11 @@ namespace dlmfd
       return q;
     }
 
-    LagrangianMesh<2, 2>::Geometry solid_geometry(const ParticleParameters &p)
+    template <int dim>
+    typename LagrangianMesh<dim, dim>::Geometry solid_geometry(const ParticleParameters &p)
     {
-      return p.solid_element == ParticleParameters::SolidElement::polygon_q1 ? LagrangianMesh<2, 2>::Geometry::polygon :
-                                                                                LagrangianMesh<2, 2>::Geometry::curved;
+      return p.solid_element == ParticleParameters::SolidElement::polygon_q1 ? LagrangianMesh<dim, dim>::Geometry::polygon :
+                                                                                LagrangianMesh<dim, dim>::Geometry::curved;
     }
 
     unsigned int solid_degree(const ParticleParameters &p)
@@ -42,19 +43,20 @@ namespace dlmfd
     }
   } // namespace
 
-  SolidTemperature::SolidTemperature(const std::vector<Particle<2>> &particles, const Parameters &parameters,
-                                     const double h, TemperatureDiscretisation<2> &fluid_temperature,
-                                     const UniformCellLocator<2> &locator, MPI_Comm comm)
+  template <int dim>
+  SolidTemperature<dim>::SolidTemperature(const std::vector<Particle<dim>> &particles, const Parameters &parameters,
+                                     const double h, TemperatureDiscretisation<dim> &fluid_temperature,
+                                     const UniformCellLocator<dim> &locator, MPI_Comm comm)
     : parameters(parameters)
     , fluid(fluid_temperature)
     , field(fluid_temperature.multiplier_field())
     , locator(locator)
     , comm(comm)
-    , disk(particles, solid_mesh_parameters(parameters.particles), h, 1, solid_geometry(parameters.particles),
+    , disk(particles, solid_mesh_parameters(parameters.particles), h, 1, solid_geometry<dim>(parameters.particles),
            solid_degree(parameters.particles))
     , dt(parameters.time.time_step)
   {
-    fluid_heat_source = make_function<2>(parameters.sources.heat_source, 1, "sources/heat source");
+    fluid_heat_source = make_function<dim>(parameters.sources.heat_source, 1, "sources/heat source");
     IndexSet relevant;
     DoFTools::extract_locally_relevant_dofs(*field.dof_handler, relevant);
     const IndexSet &owned = field.dof_handler->locally_owned_dofs();
@@ -68,7 +70,7 @@ namespace dlmfd
     for (auto *v : {&T_s, &T_s_old, &T_s_new, &lambda, &b_s})
       v->reinit(n);
     // the solid starts at the initial temperature field: (65) holds at t = 0
-    auto T0 = make_function<2>(parameters.initial.fields.temperature, 1, "initial conditions/temperature");
+    auto T0 = make_function<dim>(parameters.initial.fields.temperature, 1, "initial conditions/temperature");
     T0->set_time(0.);
     VectorTools::interpolate(disk.mapping(), disk.dof_handler(), *T0, T_s);
     T_s_old = T_s;
@@ -118,7 +120,8 @@ namespace dlmfd
       }
   }
 
-  void SolidTemperature::assemble_solid_operators()
+  template <int dim>
+  void SolidTemperature<dim>::assemble_solid_operators()
   {
     const auto        &pp = parameters.particles;
     const auto        &dh = disk.dof_handler();
@@ -132,8 +135,8 @@ namespace dlmfd
     coupling_mass.reinit(pattern);
 
     // M_s and A_s: consistent on the disk mesh (independent of where the particle is)
-    const QGauss<2>      quadrature(disk.gauss_points());
-    FEValues<2, 2>       values(disk.mapping(), disk.fe(), quadrature, update_values | update_gradients | update_JxW_values);
+    const QGauss<dim>      quadrature(disk.gauss_points());
+    FEValues<dim, dim>       values(disk.mapping(), disk.fe(), quadrature, update_values | update_gradients | update_JxW_values);
     const unsigned int   k = disk.fe().n_dofs_per_cell();
     FullMatrix<double>   local_mass(k, k), local_stiffness(k, k);
     std::vector<types::global_dof_index> dofs(k);
@@ -213,12 +216,14 @@ namespace dlmfd
       }
   }
 
-  void SolidTemperature::move(const std::vector<Particle<2>> &particles)
+  template <int dim>
+  void SolidTemperature<dim>::move(const std::vector<Particle<dim>> &particles)
   {
     disk.move(particles);
-    C = std::make_unique<CouplingOperator<2>>(disk, *field.dof_handler, *field.constraints, locator, comm);
-    if (conduction)
-      conduction->locate(particles, *field.dof_handler, *field.constraints, locator);
+    C = std::make_unique<CouplingOperator<dim>>(disk, *field.dof_handler, *field.constraints, locator, comm);
+    if constexpr (dim == 2) // (solid conduction = fluid gradient is 2D: Parameters::check)
+      if (conduction)
+        conduction->locate(particles, *field.dof_handler, *field.constraints, locator);
     if (parameters.particles.solid_scheme != ParticleParameters::SolidTemperatureScheme::coupled ||
         parameters.particles.solid_preconditioner != ParticleParameters::SolidMultiplierPreconditioner::jacobi)
       return;
@@ -232,7 +237,8 @@ namespace dlmfd
       d = d > 0 ? 1. / d : 0.;
   }
 
-  void SolidTemperature::assemble_solid_rhs(const double time)
+  template <int dim>
+  void SolidTemperature<dim>::assemble_solid_rhs(const double time)
   {
     const auto &pp = parameters.particles;
     // ((rho_r c_pr - 1) M_s/dt - (1 - theta)(k_r - 1)/Pe A_s) T_s^n (the
@@ -247,8 +253,8 @@ namespace dlmfd
       }
     // + int (Q_s - Q_f) psi at the mid-step time, as the fluid's source in (60)
     fluid_heat_source->set_time(time - 0.5 * dt);
-    const QGauss<2>    quadrature(disk.gauss_points());
-    FEValues<2, 2>     values(disk.mapping(), disk.fe(), quadrature,
+    const QGauss<dim>    quadrature(disk.gauss_points());
+    FEValues<dim, dim>     values(disk.mapping(), disk.fe(), quadrature,
                           update_values | update_quadrature_points | update_JxW_values);
     const unsigned int k = disk.fe().n_dofs_per_cell();
     std::vector<types::global_dof_index> dofs(k);
@@ -265,7 +271,8 @@ namespace dlmfd
       }
   }
 
-  void SolidTemperature::apply_inverse_D(const Vector<double> &y, Vector<double> &x) const
+  template <int dim>
+  void SolidTemperature<dim>::apply_inverse_D(const Vector<double> &y, Vector<double> &x) const
   {
     if (coupling_mass_is_diagonal)
       for (unsigned int j = 0; j < y.size(); ++j)
@@ -274,7 +281,8 @@ namespace dlmfd
       coupling_mass_solver.vmult(x, y);
   }
 
-  void SolidTemperature::step(const double time)
+  template <int dim>
+  void SolidTemperature<dim>::step(const double time)
   {
     const Vector<double> lambda_old = lambda;
     assemble_solid_rhs(time);
@@ -305,7 +313,8 @@ namespace dlmfd
       check_simple_scheme_oscillation(change, time);
   }
 
-  void SolidTemperature::check_simple_scheme_oscillation(const Vector<double> &change, const double time)
+  template <int dim>
+  void SolidTemperature<dim>::check_simple_scheme_oscillation(const Vector<double> &change, const double time)
   {
     // The start-up estimate covers the excess heat capacity only; the
     // explicit multiplier also carries the excess conduction (k_r - 1)/Pe A_s,
@@ -326,7 +335,8 @@ namespace dlmfd
     throw RunError(m);
   }
 
-  void SolidTemperature::apply_schur(const Vector<double> &p, Vector<double> &Sp, const double time) const
+  template <int dim>
+  void SolidTemperature<dim>::apply_schur(const Vector<double> &p, Vector<double> &Sp, const double time) const
   {
     // S p = C^T S_f^-1 C p + D S_s^-1 D p
     const unsigned int n = p.size();
@@ -349,7 +359,8 @@ namespace dlmfd
     coupling_mass.vmult_add(Sp, response);
   }
 
-  void SolidTemperature::apply_preconditioner(const Vector<double> &v, Vector<double> &z) const
+  template <int dim>
+  void SolidTemperature<dim>::apply_preconditioner(const Vector<double> &v, Vector<double> &z) const
   {
     if (parameters.particles.solid_preconditioner == ParticleParameters::SolidMultiplierPreconditioner::jacobi)
       {
@@ -366,13 +377,15 @@ namespace dlmfd
     apply_inverse_D(y, z);
   }
 
-  double SolidTemperature::inner_tolerance() const
+  template <int dim>
+  double SolidTemperature<dim>::inner_tolerance() const
   {
     // the fluid solves inside the Uzawa iteration, well below its tolerance
     return std::min(parameters.solvers.temperature_tolerance, 1e-2 * parameters.particles.uzawa_tolerance);
   }
 
-  void SolidTemperature::solve_coupled(const double time)
+  template <int dim>
+  void SolidTemperature<dim>::solve_coupled(const double time)
   {
     const auto        &pp = parameters.particles;
     const unsigned int n  = disk.n_dofs();
@@ -433,7 +446,8 @@ namespace dlmfd
     last_result = {iterations, r.l2_norm() / scale};
   }
 
-  void SolidTemperature::apply_primal(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const
+  template <int dim>
+  void SolidTemperature<dim>::apply_primal(const TrilinosWrappers::MPI::Vector &x, TrilinosWrappers::MPI::Vector &y) const
   {
     // y = S_f x + C D^-1 S_s D^-1 C^T x: C^T samples the field, so it needs
     // x with its periodic copies set and its ghosts
@@ -455,7 +469,8 @@ namespace dlmfd
                             y);
   }
 
-  void SolidTemperature::solve_coupled_primal(const double time)
+  template <int dim>
+  void SolidTemperature<dim>::solve_coupled_primal(const double time)
   {
     const auto        &pp = parameters.particles;
     const unsigned int n  = disk.n_dofs();
@@ -576,7 +591,8 @@ namespace dlmfd
     last_result = {control.last_step(), control.last_value() / std::max(scale, 1e-300)};
   }
 
-  void SolidTemperature::solve_simple(const double time)
+  template <int dim>
+  void SolidTemperature<dim>::solve_simple(const double time)
   {
     // (66): the fluid with the old multiplier lambda_T^n
     lambda_of_fluid_step = lambda;
@@ -596,7 +612,8 @@ namespace dlmfd
     last_result = {0, 0.};
   }
 
-  void SolidTemperature::advance()
+  template <int dim>
+  void SolidTemperature<dim>::advance()
   {
     T_s_old = T_s;
     T_s     = T_s_new;
@@ -604,12 +621,14 @@ namespace dlmfd
       conduction_moment = conduction_moment_new;
   }
 
-  void SolidTemperature::apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const
+  template <int dim>
+  void SolidTemperature<dim>::apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const
   {
     C->sample(fluid_mass_inverse->compute(*C, w, 1.), v);
   }
 
-  double SolidTemperature::estimate_amplification() const
+  template <int dim>
+  double SolidTemperature<dim>::estimate_amplification() const
   {
     // The simple scheme without fluid diffusion and convection and without
     // the solid's conduction, for the DoFs of particle 0: T_f gains
@@ -652,12 +671,13 @@ namespace dlmfd
     return radius;
   }
 
+  template <int dim>
   std::vector<double>
-  SolidTemperature::extrapolated_integral(const std::function<double(const Point<2> &, unsigned int)> &f) const
+  SolidTemperature<dim>::extrapolated_integral(const std::function<double(const Point<dim> &, unsigned int)> &f) const
   {
     std::vector<double> result(disk.n_particles(), 0.);
-    const QGauss<2>     quadrature(disk.gauss_points());
-    FEValues<2, 2>      values(disk.mapping(), disk.fe(), quadrature,
+    const QGauss<dim>     quadrature(disk.gauss_points());
+    FEValues<dim, dim>      values(disk.mapping(), disk.fe(), quadrature,
                           update_values | update_quadrature_points | update_JxW_values);
     std::vector<double> now(quadrature.size()), old(quadrature.size());
     for (const auto &cell : disk.dof_handler().active_cell_iterators())
@@ -672,7 +692,8 @@ namespace dlmfd
     return result;
   }
 
-  std::vector<double> SolidTemperature::mean_temperature() const
+  template <int dim>
+  std::vector<double> SolidTemperature<dim>::mean_temperature() const
   {
     // int_P T_s = 1^T M_s T_s
     Vector<double> integral(T_s.size());
@@ -685,15 +706,16 @@ namespace dlmfd
     return result;
   }
 
-  std::vector<double> SolidTemperature::boundary_flux_moment() const
+  template <int dim>
+  std::vector<double> SolidTemperature<dim>::boundary_flux_moment() const
   {
     if (conduction)
       return conduction_moment; // int_P dT_f/dy, where the conduction is evaluated
     // int_dP n_y T_s = int_P dT_s/dy (divergence theorem on the disk mesh)
     std::vector<double>         result(disk.n_particles(), 0.);
-    const QGauss<2>             quadrature(disk.gauss_points());
-    FEValues<2, 2>              values(disk.mapping(), disk.fe(), quadrature, update_gradients | update_JxW_values);
-    std::vector<Tensor<1, 2>>   gradient(quadrature.size());
+    const QGauss<dim>             quadrature(disk.gauss_points());
+    FEValues<dim, dim>              values(disk.mapping(), disk.fe(), quadrature, update_gradients | update_JxW_values);
+    std::vector<Tensor<1, dim>>   gradient(quadrature.size());
     for (const auto &cell : disk.dof_handler().active_cell_iterators())
       {
         values.reinit(cell);
@@ -704,7 +726,8 @@ namespace dlmfd
     return result;
   }
 
-  std::vector<double> SolidTemperature::heat_to_fluid() const
+  template <int dim>
+  std::vector<double> SolidTemperature<dim>::heat_to_fluid() const
   {
     const auto    &pp = parameters.particles;
     Vector<double> change(T_s), integral(T_s.size());
@@ -718,7 +741,8 @@ namespace dlmfd
     return result;
   }
 
-  double SolidTemperature::excess_heat_content() const
+  template <int dim>
+  double SolidTemperature<dim>::excess_heat_content() const
   {
     Vector<double> integral(T_s.size());
     mass.vmult(integral, T_s);
@@ -728,7 +752,8 @@ namespace dlmfd
     return parameters.particles.excess_heat_capacity() * sum;
   }
 
-  double SolidTemperature::constraint_defect(const TrilinosWrappers::MPI::Vector &T_fluid) const
+  template <int dim>
+  double SolidTemperature<dim>::constraint_defect(const TrilinosWrappers::MPI::Vector &T_fluid) const
   {
     const unsigned int n = T_s.size();
     Vector<double>     s(n), d(n);
@@ -740,7 +765,8 @@ namespace dlmfd
     return defect;
   }
 
-  void SolidTemperature::save(StateWriter &out) const
+  template <int dim>
+  void SolidTemperature<dim>::save(StateWriter &out) const
   {
     out.write("solid_temperature", T_s);
     out.write("solid_temperature_old", T_s_old);
@@ -748,7 +774,8 @@ namespace dlmfd
     multiplier_oscillation.save(out, "solid_temperature_oscillation");
   }
 
-  void SolidTemperature::load(StateReader &in)
+  template <int dim>
+  void SolidTemperature<dim>::load(StateReader &in)
   {
     in.read("solid_temperature", T_s);
     in.read("solid_temperature_old", T_s_old);
@@ -757,7 +784,8 @@ namespace dlmfd
     T_s_new = T_s;
   }
 
-  std::array<double, max_sides> SolidTemperature::multiplier_wall_nusselt_numbers() const
+  template <int dim>
+  std::array<double, max_sides> SolidTemperature<dim>::multiplier_wall_nusselt_numbers() const
   {
     if (lambda_of_fluid_step.size() != lambda.size())
       return {};
@@ -767,4 +795,7 @@ namespace dlmfd
       owned_scratch += conduction_wall_heat;
     return fluid.wall_nusselt_numbers(owned_scratch);
   }
+
+  template class SolidTemperature<2>;
+  template class SolidTemperature<3>;
 } // namespace dlmfd

@@ -57,7 +57,7 @@ namespace dlmfd
     bool has_solid_temperature() const { return solid != nullptr; }
     void solid_temperature_step(double time) { solid->step(time); }
     void advance_solid_temperature() { solid->advance(); }
-    const SolidTemperature *solid_temperature() const { return solid.get(); }
+    const SolidTemperature<dim> *solid_temperature() const { return solid.get(); }
     /// int_P lambda^n . v on the viscous right-hand side of (49).
     void add_velocity_force(TrilinosWrappers::MPI::Vector &f) const;
     /// (51)-(53): u^{n+1} from u* with u = U + omega x r in the particles,
@@ -111,7 +111,7 @@ namespace dlmfd
     std::unique_ptr<MultiplierConstraint<dim>>        rigid;
     std::unique_ptr<LagrangianMesh<dim - 1, dim>>     surface;
     std::unique_ptr<MultiplierConstraint<dim>>        thermal;
-    std::unique_ptr<SolidTemperature>                 solid; // (2D)
+    std::unique_ptr<SolidTemperature<dim>>            solid;
     // the buoyancy of a free particle, (52): int_P T over a scalar ball mesh
     std::unique_ptr<LagrangianMesh<dim, dim>>         temperature_disk;
     std::unique_ptr<CouplingOperator<dim>>            temperature_sampling;

@@ -39,5 +39,5 @@ namespace dlmfd
   particle_diagnostics(const ParticleMotion<dim> &motion, const MultiplierConstraint<dim> &rigid,
                        const std::vector<Vector<double>>                             &torque_weights,
                        const std::vector<std::array<double, n_rigid_modes(dim)>>     &contact_forces,
-                       const MultiplierConstraint<dim> *thermal, const SolidTemperature *solid, double peclet);
+                       const MultiplierConstraint<dim> *thermal, const SolidTemperature<dim> *solid, double peclet);
 } // namespace dlmfd

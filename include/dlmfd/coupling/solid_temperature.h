@@ -88,14 +88,15 @@
 
 namespace dlmfd
 {
+  template <int dim>
   class SolidTemperature
   {
   public:
-    SolidTemperature(const std::vector<Particle<2>> &particles, const Parameters &parameters, double h,
-                     TemperatureDiscretisation<2> &fluid_temperature, const UniformCellLocator<2> &locator, MPI_Comm comm);
+    SolidTemperature(const std::vector<Particle<dim>> &particles, const Parameters &parameters, double h,
+                     TemperatureDiscretisation<dim> &fluid_temperature, const UniformCellLocator<dim> &locator, MPI_Comm comm);
 
     /// The mesh follows the particles; the coupling is re-located.
-    void move(const std::vector<Particle<2>> &particles);
+    void move(const std::vector<Particle<dim>> &particles);
 
     /// One temperature step from t^n to t^{n+1} = @p time: the fluid
     /// temperature (63) or (66) into fluid_temperature.new_temperature(), and
@@ -117,7 +118,7 @@ namespace dlmfd
 
     /// int_P f(x, particle) T_s over each particle, at the level
     /// 3/2 T_s^n - 1/2 T_s^{n-1} (the buoyancy of (52)).
-    std::vector<double> extrapolated_integral(const std::function<double(const Point<2> &, unsigned int)> &f) const;
+    std::vector<double> extrapolated_integral(const std::function<double(const Point<dim> &, unsigned int)> &f) const;
     /// int_P T_s / |P| per particle (|P| the disk mesh's area).
     std::vector<double> mean_temperature() const;
     /// int_dP n_y T_s = int_P dT_s/dy per particle, for (81); with `solid
@@ -155,10 +156,10 @@ namespace dlmfd
     /// the constructor throws).
     double simple_scheme_amplification() const { return amplification; }
 
-    const LagrangianMesh<2, 2> &mesh() const { return disk; }
+    const LagrangianMesh<dim, dim> &mesh() const { return disk; }
     const Vector<double>       &temperature() const { return T_s; }
     const Vector<double>       &multiplier() const { return lambda; }
-    const CouplingOperator<2>  &coupling() const { return *C; }
+    const CouplingOperator<dim>  &coupling() const { return *C; }
 
     /// The checkpoint: T_s^n, T_s^{n-1}, lambda_T^n and the simple scheme's
     /// oscillation monitor (the operators follow from the parameters).
@@ -195,13 +196,13 @@ namespace dlmfd
     void apply_fluid_mass_schur(const Vector<double> &w, Vector<double> &v) const;
 
     const Parameters            &parameters;
-    TemperatureDiscretisation<2> &fluid;
-    FluidField<2>                field;
-    const UniformCellLocator<2> &locator;
+    TemperatureDiscretisation<dim> &fluid;
+    FluidField<dim>                field;
+    const UniformCellLocator<dim> &locator;
     MPI_Comm                     comm;
-    LagrangianMesh<2, 2>         disk;
-    std::unique_ptr<CouplingOperator<2>> C;
-    std::unique_ptr<Function<2>>      fluid_heat_source;
+    LagrangianMesh<dim, dim>         disk;
+    std::unique_ptr<CouplingOperator<dim>> C;
+    std::unique_ptr<Function<dim>>      fluid_heat_source;
 
     SparsityPattern      pattern;
     SparseMatrix<double> mass, stiffness, solid_system, coupling_mass; // M_s, A_s, S_s, D
