@@ -204,7 +204,7 @@ namespace dlmfd
           {
             // Section 4.3.2: k_e/k_f from the heat flux through the top plate
             // (83), c from the particles' boundary integrals (81)/(84) with
-            // S_p the disk mesh's area (so that c is (k_r - 1) times the mean
+            // S_p the disk mesh's area (the ball mesh's volume in 3D) (so that c is (k_r - 1) times the mean
             // dT_s/dy over the bulk gradient), k_d/k_f = 1 + c phi
             const double gradient = plate_gradient();
             const auto   moment   = solid.boundary_flux_moment();
@@ -216,7 +216,8 @@ namespace dlmfd
                 particle_area += area[p];
               }
             c *= parameters.particles.excess_conductivity() / (moment.size() * gradient);
-            const double phi = particle_area / (parameters.geometry.length * parameters.geometry.height);
+            const double phi = particle_area / (parameters.geometry.length * parameters.geometry.height *
+                                                (dim == 3 ? parameters.geometry.depth : 1.)); // the volume fraction in 3D
             // k_e: the paper's (83), the fluid's k_f dT/dy at the top plate; k_e_contact
             // adds the heat the solid conducts where a particle touches the plate
             row["k_e"]         = nusselt[3] / gradient;

@@ -36,6 +36,8 @@ dlmfd_cli_error_test(fd_in_3d "heated_cube_ra1e4.prm|discretisation|finite-diffe
 dlmfd_cli_error_test(collisions_in_3d "particles/collisions/collision model|cylinder forms of 2D|in 3D use soft contact"
   --set "particles/particles=0.5, 0.5, 0.5, 0.1" --set "particles/collisions/collision model=lubrication"
   ${_dir}/../../prm/heated_cube_ra1e4.prm)
+dlmfd_cli_error_test(solid_conduction_in_3d "particles/solid conduction|fluid gradient|2D so far|in 3D use solid mesh"
+  --set "particles/solid conduction=fluid gradient" ${_dir}/../../prm/effective_conductivity_sphere.prm)
 dlmfd_cli_error_test(particle_fields_in_3d "particles/particles|expected x, y, z, radius|got 3"
   --set "particles/particles=0.5, 0.5, 0.1" ${_dir}/../../prm/heated_cube_ra1e4.prm)
 dlmfd_cli_error_test(third_component_in_2d "physics/gravity direction|a third component needs dimension = 3"
