@@ -41,6 +41,9 @@ namespace dlmfd
       schur_matrix.reinit(*C, multiplier_support, field.dof_handler->locally_owned_dofs(), *field.inverse_lumped_mass,
                           comm);
     }
+    // a DoF in a wall's cells (a body in contact with the wall) has no constraint and no force
+    for (const auto j : schur_matrix.unreachable_dofs())
+      lambda(j) = 0.;
     const ProfileScope factorise(name + ": factorise A");
     schur_matrix.factorise(name);
   }
@@ -113,6 +116,7 @@ namespace dlmfd
           for (unsigned int p = 0; p < N; ++p)
             e(n_modes * p + k) = 1.;
           R.apply(e, Re);
+          schur_matrix.mask(Re);
           blocks.apply_inverse(Re, z, dt);
           const double *z_values = z.trilinos_vector()[0];
           for (unsigned int i = 0; i < owned_list.size(); ++i)
@@ -139,6 +143,7 @@ namespace dlmfd
       VectorType Rx(layout);
       y.reinit(layout);
       R.apply(x, Rx);
+      schur_matrix.mask(Rx);
       schur_matrix.solve(y, Rx);
       y /= dt;
       iterations += solve(Rx, response_target < 0 ? response_tolerance() * Rx.l2_norm() : response_target, dt, time, y);
@@ -204,6 +209,7 @@ namespace dlmfd
       schur_matrix.sum_to_owners(partial, s);
       schur_matrix.restrict_to_owned(g, residual);
       residual -= s;
+      schur_matrix.mask(residual);
     };
     residual_of(r);
 
@@ -221,7 +227,7 @@ namespace dlmfd
         const unsigned int  n_modes = R.n_modes();
         std::vector<double> RR(n_modes * N, 0.), RDR(n_modes * N, 0.);
         for (const auto j : owned_list)
-          for (unsigned int k = 0; k < n_modes; ++k)
+          for (unsigned int k = 0; k < n_modes && schur_matrix.reachable(j); ++k)
             {
               const double w = R.weight(j, k);
               RR[n_modes * R.particle_of_dof()[j] + k] += w * w;
@@ -265,6 +271,7 @@ namespace dlmfd
       {
         VectorType RV(schur_matrix.layout());
         bodies->motions->apply(bodies->velocity, RV);
+        schur_matrix.mask(RV);
         r += RV;
       }
     last_result = {k, r.l2_norm() / scale};

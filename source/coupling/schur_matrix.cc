@@ -324,28 +324,41 @@ namespace dlmfd
     work_in.reinit(n_local);
     work_out.reinit(n_local);
 
-    // the diagonal, and a DoF the constraint cannot reach (collectively:
-    // every rank stops with the same line)
-    TrilinosWrappers::MPI::Vector d(layout_vector);
+    // the diagonal, and the DoFs the constraint cannot reach: those of a body in contact with a
+    // wall whose points lie in the wall's cells beyond its surface (a body beyond the contact
+    // overlap limit has stopped the run before: the overlap check). Their rows become the
+    // identity, their multiplier 0.
+    TrilinosWrappers::MPI::Vector d(layout_vector), r(layout_vector);
     double                       *d_values = d.trilinos_vector()[0];
-    long                          empty    = -1;
+    double                       *r_values = r.trilinos_vector()[0];
+    unreachable_local.clear();
+    std::vector<types::global_dof_index> mine;
     for (unsigned int l = 0; l < n_local; ++l)
       {
         d_values[l] = A.diag_element(l);
-        if (!(d_values[l] > 0.) && empty < 0)
-          empty = owned_indices[l];
+        r_values[l] = 1.;
+        if (!(d_values[l] > 0.))
+          {
+            A.set(l, l, 1.);
+            d_values[l] = 1.;
+            r_values[l] = 0.;
+            unreachable_local.push_back(l);
+            mine.push_back(owned_indices[l]);
+          }
       }
-    empty = Utilities::MPI::max(empty, comm);
-    if (empty >= 0)
-      {
-        char m[256];
-        std::snprintf(m, sizeof(m),
-                      "multiplier DoF %ld of particle %u couples to no free fluid node (its points touch only "
-                      "Dirichlet nodes: a particle on or beyond a wall)",
-                      empty, support.particle_of_dof(empty));
-        throw RunError(m);
-      }
+    unreachable.clear();
+    for (const auto &part : Utilities::MPI::all_gather(comm, mine))
+      unreachable.insert(unreachable.end(), part.begin(), part.end());
+    std::sort(unreachable.begin(), unreachable.end());
     gather(d, diagonal_values);
+    gather(r, reachable_values);
+  }
+
+  void SchurMatrix::mask(TrilinosWrappers::MPI::Vector &v) const
+  {
+    double *values = v.trilinos_vector()[0];
+    for (const unsigned int l : unreachable_local)
+      values[l] = 0.;
   }
 
   void SchurMatrix::factorise(const std::string &name)

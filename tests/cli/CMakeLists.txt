@@ -164,6 +164,12 @@ set(_nanofluid --set "geometry/length=8" --set "geometry/height=8" --set "geomet
 set(_wall_collision_prm ${_dir}/../../prm/wall_collision.prm)
 set(_wall_collision --set "geometry/cells per unit length=8" --set "particles/particles=2, 1.0, 0.5, 0.3, -1"
   --set "particles/density ratio=20" --set "physics/Reynolds number=500")
+# soft contact in 3D: a sphere thrown obliquely at the wall (prm/sphere_wall_collision.prm at h = a/4), resumed
+# in its frictional contact (t = 0.56 to 0.61): the tangential spring (a vector in the wall's plane) is in the
+# checkpoint
+set(_sphere_wall_collision_prm ${_dir}/../../prm/sphere_wall_collision.prm)
+set(_sphere_wall_collision --set "geometry/cells per unit length=8" --set "particles/particles=1.5, 1.0, 1.5, 0.5, 0.3, -1, 0.2"
+  --set "particles/density ratio=20" --set "physics/Reynolds number=500" --set "particles/collisions/friction coefficient=0.3")
 set(_tight_solvers --set "linear solvers/velocity tolerance=1e-13" --set "linear solvers/pressure tolerance=1e-12"
   --set "linear solvers/temperature tolerance=1e-13")
 macro(dlmfd_restart_test name np case t_half t_end)
@@ -189,6 +195,8 @@ dlmfd_restart_test(suspension 1 suspension 0.1 0.2)
 dlmfd_restart_test(suspension_2_ranks 2 suspension 0.1 0.2)
 dlmfd_restart_test(soft_contact 1 wall_collision 0.61 0.7)
 dlmfd_restart_test(soft_contact_2_ranks 2 wall_collision 0.61 0.7)
+dlmfd_restart_test(sphere_soft_contact 1 sphere_wall_collision 0.585 0.65)
+dlmfd_restart_test(sphere_soft_contact_2_ranks 2 sphere_wall_collision 0.585 0.65)
 dlmfd_restart_test(brownian 1 nanofluid 0.05 0.1)
 dlmfd_restart_test(brownian_2_ranks 2 nanofluid 0.05 0.1)
 # written on 1 rank, resumed on 2: the mesh is repartitioned on loading. Against the

@@ -28,7 +28,7 @@ int main(int argc, char **argv)
      "geometry/periodic in z=false", "physics/Reynolds number=10", "physics/Froude number=10",
      "physics/gravity direction=0, -1, 0", "sources/momentum source=0; 0; 0", "time/time step=5e-3",
      "time/end time=4", "time/output interval=1", "time/steady state tolerance=0", "particles/motion=free",
-     "particles/density ratio=1.5", "particles/particles=0.5, 0.36, 0.5, 0.3",
+     "particles/density ratio=1.5", "particles/particles=0.5, 0.36, 0.5, 0.3", "particles/multiplier quadrature=gauss",
      "particles/collisions/collision model=soft contact", "output/output directory=run", "output/verbose=false"});
   Simulation<3> simulation(p, comm);
   simulation.run();

@@ -4,6 +4,7 @@
 // dry collisions of the 3D soft contact against the set restitution
 // coefficient and duration and the impulse theory of an oblique impact,
 // with momentum and angular momentum to round-off.
+#include <dlmfd/core/input_error.h>
 #include <dlmfd/particles/collision_model.h>
 #include <dlmfd/particles/lubrication_correction.h>
 #include <dlmfd/particles/thin_gap_resistance.h>
@@ -300,4 +301,58 @@ TEST(SoftContact, FrictionalCollisionOfSpheresConservesMomentumAndAngularMomentu
   EXPECT_NEAR((P1 - P0).norm(), 0., 1e-13);
   EXPECT_NEAR((L1 - L0).norm(), 0., 1e-12);
   EXPECT_GT((particles[0].angular_velocity - Tensor<1, 3>({1., -2., 0.5})).norm(), 0.1); // friction acted
+}
+
+TEST(LubricationCorrection, SpheresTakeTheirFormsAndTheirColumnsOfTheTable)
+{
+  // spheres of a = 4 h (a tabulated radius) with the compiled table: below the activation gap
+  // (2 radii) the squeeze correction is [S(g) - S(g_a)] - [C(g) - C(g_a)] with Jeffrey & Onishi's S
+  // and the sphere_pair_normal column, the shear the film constant's change minus (5/16) of the
+  // sphere_wall_tangential column (the sliding past a wall is (16/5) c_s U), from 1 radius
+  CollisionParameters c;
+  const double        h = 1. / 8, mu = 0.1, a = 0.5, dt = 0.01;
+  const ResolvedResistance    table;
+  const LubricationCorrection lubrication(c, h, mu, dt, table, 3);
+  const LubricationCorrection::Motion still; // Pi = 0: the columns' smallest Pi
+  const double g_a = c.lubrication_activation * a, g_s = c.shear_activation * a, g = 0.3 * h;
+  EXPECT_EQ(lubrication.pair(a, a, g_a, still).squeeze, 0.);
+  auto C = [&](const std::string &geometry, const double gap) { return table(geometry, a / h, 0., gap / h); };
+  const double S = LubricationCorrection::sphere_squeeze_form(a / 2, 1., g) -
+                   LubricationCorrection::sphere_squeeze_form(a / 2, 1., g_a);
+  EXPECT_NEAR(lubrication.pair(a, a, g, still).squeeze,
+              std::max(0., mu * (S - (C("sphere_pair_normal", g) - C("sphere_pair_normal", g_a)))), 1e-9 * mu * S);
+  const double S_s = LubricationCorrection::sphere_shear_form(a / 2, g) - LubricationCorrection::sphere_shear_form(a / 2, g_s);
+  EXPECT_NEAR(lubrication.pair(a, a, g, still).shear,
+              std::max(0., mu * (S_s - 5. / 16. * (C("sphere_wall_tangential", g) - C("sphere_wall_tangential", g_s)))),
+              1e-9);
+  const double S_w = LubricationCorrection::sphere_squeeze_form(a, std::numeric_limits<double>::infinity(), g) -
+                     LubricationCorrection::sphere_squeeze_form(a, std::numeric_limits<double>::infinity(), g_a);
+  EXPECT_NEAR(lubrication.wall(a, g, still).squeeze,
+              std::max(0., mu * (S_w - (C("sphere_wall_normal", g) - C("sphere_wall_normal", g_a)))), 1e-9 * mu * S_w);
+  EXPECT_GT(lubrication.wall(a, g, still).squeeze, 0.);
+  // a sphere of 2 cells in radius is outside the calibration: the start stops, naming the bench
+  try
+    {
+      lubrication.check_radius(2 * h);
+      FAIL() << "no error";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("sphere_pair_normal"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bench/lubrication_calibration"), std::string::npos) << e.what();
+    }
+  // a table of one's own without sphere columns stops a 3D run at the start, naming the bench's option
+  std::string csv = "geometry,a_over_h,pi,gap_over_h,resistance\n";
+  for (const char *geometry : {"pair_normal", "wall_normal", "wall_tangential"})
+    csv += std::string(geometry) + ",4,0.1,0.5,10\n" + geometry + ",4,0.1,8,5\n";
+  try
+    {
+      const LubricationCorrection cylinders_only(c, h, mu, dt, ResolvedResistance(csv), 3);
+      FAIL() << "no error";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("no sphere_pair_normal rows"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("--dimension 3"), std::string::npos) << e.what();
+    }
 }

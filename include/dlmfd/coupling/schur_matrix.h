@@ -100,6 +100,16 @@ namespace dlmfd
     /// The diagonal of A on every rank.
     const Vector<double> &diagonal() const { return diagonal_values; }
 
+    /// The multiplier DoFs whose points couple to no free fluid node (every rank has the list):
+    /// the points of a body that overlaps a wall in a contact, located in the wall's cells, where
+    /// the wall's Dirichlet nodes hold the fluid. Their constraint cannot act and their
+    /// multiplier is 0: A has the identity in their rows and columns, and mask() takes their
+    /// entries out of a residual or a right-hand side.
+    const std::vector<types::global_dof_index> &unreachable_dofs() const { return unreachable; }
+    /// @p v (like layout()) with the unreachable DoFs' entries zero.
+    void mask(TrilinosWrappers::MPI::Vector &v) const;
+    bool reachable(const types::global_dof_index j) const { return reachable_values(j) != 0.; }
+
     /// dst = the sum over the ranks of @p partial (a multiplier vector with
     /// each rank's part, e.g. CouplingOperator::sample_on_this_rank), on
     /// this rank's DoFs: each rank sends the values of the DoFs it has
@@ -115,6 +125,9 @@ namespace dlmfd
     void gather(const TrilinosWrappers::MPI::Vector &src, Vector<double> &dst) const;
 
   private:
+    std::vector<types::global_dof_index> unreachable;
+    std::vector<unsigned int>            unreachable_local; // indices into owned_list()
+    Vector<double>                       reachable_values;  // 1 or 0, every DoF
     MPI_Comm                             comm = MPI_COMM_SELF;
     IndexSet                             owned;
     TrilinosWrappers::MPI::Vector        layout_vector;
