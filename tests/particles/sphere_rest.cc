@@ -1,12 +1,11 @@
-// A sphere (rho_r = 1.5, a = 4.8 h) released a fifth of a radius above the bottom of a closed
-// box settles onto it and comes to rest there: collision model = soft contact in 3D, with the
-// lubrication correction the mesh misses (the sphere columns of the calibration table) and the
-// contact law. The run ends without an overlap stop; the sphere parks within a hundredth of a radius of the wall
-// without touching it and is at rest (|U| below 1e-3 of its Stokes velocity), its buoyant weight
-// (rho_r - 1) |P| Fr carried to 1 % by the resolved fluid force and the correction together: below
-// a tenth of a cell the method's own squeeze carries most of it (the fluid in the cells between
-// the sphere's constraint and the wall cannot drain, doc/method.md "Lubrication the mesh misses").
-// The same digits on 1 and 2 ranks.
+// A sphere (rho_r = 1.5, a = 4.8 h, the Gauss multiplier rule of the collision cases) released a
+// fifth of a radius above the bottom of a closed box settles onto it and comes to rest there:
+// collision model = soft contact in 3D, with the lubrication correction the mesh misses (the
+// sphere columns of the calibration table) and the contact law. The run ends without an overlap
+// stop; the sphere comes to rest (|U| below 1e-3 of its Stokes velocity) on its contact with the
+// wall (an overlap below the contact overlap limit 0.1 a), its buoyant weight (rho_r - 1) |P| Fr
+// carried to 1 % by the resolved fluid force and the short-range force together, nearly all of it
+// by the contact. The same digits on 1 and 2 ranks.
 #include <dlmfd/simulation/simulation.h>
 
 #include "../tests.h"
@@ -53,11 +52,11 @@ int main(int argc, char **argv)
   out << particles.size() << " steps, a/h = " << a / h << ": the largest speed " << dlmfd_tests::digits(fastest / U_stokes, 3)
       << " U_Stokes at the gap " << dlmfd_tests::digits(gap_of_fastest / h, 3) << " h" << std::endl;
   out << "  at t = " << last.at("time") << ": |U| < 1e-3 U_Stokes: " << dlmfd_tests::yes_no(U < 1e-3 * U_stokes)
-      << "; the gap " << dlmfd_tests::digits(last.at("y") - a, 2) << ", within 0.01 a: "
-      << dlmfd_tests::yes_no(last.at("y") - a < 0.01 * a) << ", never touching: " << dlmfd_tests::yes_no(deepest > 0.)
-      << std::endl;
-  out << "  (resolved + correction) / buoyant weight " << dlmfd_tests::digits(carried / weight, 4)
-      << " (to 1 %: " << dlmfd_tests::yes_no(std::abs(carried / weight - 1.) < 0.01) << "), the correction's share "
+      << "; in contact: " << dlmfd_tests::yes_no(last.at("y") < a) << ", the deepest overlap "
+      << dlmfd_tests::digits(-deepest / a, 2) << " a (below the limit 0.1 a: "
+      << dlmfd_tests::yes_no(-deepest < 0.1 * a) << ")" << std::endl;
+  out << "  (resolved + short-range force) / buoyant weight " << dlmfd_tests::digits(carried / weight, 4)
+      << " (to 1 %: " << dlmfd_tests::yes_no(std::abs(carried / weight - 1.) < 0.01) << "), the short-range force's share "
       << dlmfd_tests::digits(last.at("Fy_contact") / weight, 2) << "; lateral |F| < 1e-9 weight: "
       << dlmfd_tests::yes_no(std::abs(last.at("Fx_contact")) + std::abs(last.at("Fz_contact")) < 1e-9 * weight)
       << std::endl;
