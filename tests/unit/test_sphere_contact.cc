@@ -313,23 +313,28 @@ TEST(LubricationCorrection, SpheresTakeTheirFormsAndTheirColumnsOfTheTable)
   const double        h = 1. / 8, mu = 0.1, a = 0.5, dt = 0.01;
   const ResolvedResistance    table;
   const LubricationCorrection lubrication(c, h, mu, dt, table, 3);
-  const LubricationCorrection::Motion still; // Pi = 0: the columns' smallest Pi
+  // closing at the speed 10 (Pi = 0.05, where the mesh resolves half of the squeeze's change at a
+  // quarter of a cell), not sliding (Pi = 0: the columns' smallest)
+  const LubricationCorrection::Motion closing{10., 0.};
+  const double                        pi_n = lubrication.pi(10.);
   const double g_a = c.lubrication_activation * a, g_s = c.shear_activation * a, g = 0.3 * h;
-  EXPECT_EQ(lubrication.pair(a, a, g_a, still).squeeze, 0.);
-  auto C = [&](const std::string &geometry, const double gap) { return table(geometry, a / h, 0., gap / h); };
+  EXPECT_EQ(lubrication.pair(a, a, g_a, closing).squeeze, 0.);
+  auto C = [&](const std::string &geometry, const double gap) {
+    return table(geometry, a / h, geometry == "sphere_wall_tangential" ? 0. : pi_n, gap / h);
+  };
   const double S = LubricationCorrection::sphere_squeeze_form(a / 2, 1., g) -
                    LubricationCorrection::sphere_squeeze_form(a / 2, 1., g_a);
-  EXPECT_NEAR(lubrication.pair(a, a, g, still).squeeze,
+  EXPECT_NEAR(lubrication.pair(a, a, g, closing).squeeze,
               std::max(0., mu * (S - (C("sphere_pair_normal", g) - C("sphere_pair_normal", g_a)))), 1e-9 * mu * S);
   const double S_s = LubricationCorrection::sphere_shear_form(a / 2, g) - LubricationCorrection::sphere_shear_form(a / 2, g_s);
-  EXPECT_NEAR(lubrication.pair(a, a, g, still).shear,
+  EXPECT_NEAR(lubrication.pair(a, a, g, closing).shear,
               std::max(0., mu * (S_s - 5. / 16. * (C("sphere_wall_tangential", g) - C("sphere_wall_tangential", g_s)))),
               1e-9);
   const double S_w = LubricationCorrection::sphere_squeeze_form(a, std::numeric_limits<double>::infinity(), g) -
                      LubricationCorrection::sphere_squeeze_form(a, std::numeric_limits<double>::infinity(), g_a);
-  EXPECT_NEAR(lubrication.wall(a, g, still).squeeze,
+  EXPECT_NEAR(lubrication.wall(a, g, closing).squeeze,
               std::max(0., mu * (S_w - (C("sphere_wall_normal", g) - C("sphere_wall_normal", g_a)))), 1e-9 * mu * S_w);
-  EXPECT_GT(lubrication.wall(a, g, still).squeeze, 0.);
+  EXPECT_GT(lubrication.wall(a, g, closing).squeeze, 0.);
   // a sphere of 2 cells in radius is outside the calibration: the start stops, naming the bench
   try
     {
