@@ -21,6 +21,30 @@ namespace dlmfd_unit
     return P;
   }
 
+  /// A closed box 8 x 8 (x 8 in 3D) without fluid forces that matter: the collisions of the
+  /// sub-stepped particle equations alone (U* = U^n + dt F_c/M: the fluid step's particle
+  /// equations carry only the last step's contact force), soft contact without lubrication.
+  constexpr double dry_density_ratio = 2.;
+  inline dlmfd::Parameters dry_box(const double e, const double mu_c, const unsigned int dimension = 2)
+  {
+    dlmfd::Parameters p;
+    p.dimension                      = dimension;
+    p.geometry.length                = 8.;
+    p.geometry.height                = 8.;
+    p.geometry.depth                 = 8.;
+    p.geometry.cells_per_unit_length = 8;
+    p.physics.reynolds               = 10.;
+    p.time.time_step                 = 1e-3;
+    p.particles.density_ratio        = dry_density_ratio;
+    p.particles.motion               = dlmfd::ParticleParameters::Motion::free;
+    auto &c                          = p.particles.collisions;
+    c.model                          = dlmfd::CollisionParameters::Model::soft_contact;
+    c.restitution_coefficient        = e;
+    c.friction_coefficient           = mu_c;
+    c.lubrication_activation         = 0.; // dry: no lubrication
+    return p;
+  }
+
   /// The pairs (p < q) the neighbour list finds within @p reach, and the
   /// pairs all-pairs finds: the two must agree.
   template <int dim>

@@ -68,28 +68,8 @@ TEST(ContactLaw, SpringAndDashpotFollowFromRestitutionAndDuration)
 
 namespace
 {
-  /// A closed box without fluid forces that matter: the collisions of the
-  /// sub-stepped particle equations alone (U* = U^n + dt F_c/M: the fluid
-  /// step's particle equations carry only the last step's contact force).
-  constexpr double dry_density_ratio = 2.;
-
-  Parameters dry_box(const double e, const double mu_c)
-  {
-    Parameters p;
-    p.geometry.length                = 8.;
-    p.geometry.height                = 8.;
-    p.geometry.cells_per_unit_length = 8;
-    p.physics.reynolds               = 10.;
-    p.time.time_step                 = 1e-3;
-    p.particles.density_ratio        = dry_density_ratio;
-    p.particles.motion               = ParticleParameters::Motion::free;
-    auto &c                          = p.particles.collisions;
-    c.model                          = CollisionParameters::Model::soft_contact;
-    c.restitution_coefficient        = e;
-    c.friction_coefficient           = mu_c;
-    c.lubrication_activation         = 0.; // dry: no lubrication
-    return p;
-  }
+  using dlmfd_unit::dry_box;
+  using dlmfd_unit::dry_density_ratio;
   using dlmfd_unit::particle;
 
   /// Runs the collision step and the move until no contact is left (and at

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_particle.h"
+
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -157,29 +159,8 @@ TEST(LubricationCorrection, SphereSqueezeFormsOfJeffreyAndOnishi)
 
 namespace
 {
-  constexpr double dry_density_ratio = 2.;
-
-  /// A closed 8^3 box without fluid forces that matter: the collisions of the sub-stepped
-  /// particle equations alone (the dry tests of test_soft_contact.cc, for spheres).
-  Parameters dry_box_3d(const double e, const double mu_c)
-  {
-    Parameters p;
-    p.dimension                      = 3;
-    p.geometry.length                = 8.;
-    p.geometry.height                = 8.;
-    p.geometry.depth                 = 8.;
-    p.geometry.cells_per_unit_length = 8;
-    p.physics.reynolds               = 10.;
-    p.time.time_step                 = 1e-3;
-    p.particles.density_ratio        = dry_density_ratio;
-    p.particles.motion               = ParticleParameters::Motion::free;
-    auto &c                          = p.particles.collisions;
-    c.model                          = CollisionParameters::Model::soft_contact;
-    c.restitution_coefficient        = e;
-    c.friction_coefficient           = mu_c;
-    c.lubrication_activation         = 0.; // dry: no lubrication
-    return p;
-  }
+  using dlmfd_unit::dry_density_ratio;
+  Parameters dry_box_3d(const double e, const double mu_c) { return dlmfd_unit::dry_box(e, mu_c, 3); }
 
   /// The collision step and the move until no contact is left; returns the steps in contact.
   unsigned int collide(CollisionModel<3> &model, std::vector<Particle<3>> &particles, const double dt)
