@@ -31,7 +31,6 @@
 #include <dlmfd/particles/collision_model.h>
 #include <dlmfd/particles/collocation_elements.h>
 #include <dlmfd/particles/lagrangian_mesh.h>
-#include <dlmfd/particles/overlap_check.h>
 #include <dlmfd/particles/particle.h>
 #include <dlmfd/particles/particle_motion.h>
 
